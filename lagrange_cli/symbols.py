@@ -1,0 +1,130 @@
+"""Names and symbols: the one boundary between the user's names and SymPy symbols.
+
+A coordinate ``q`` is the plain real symbol ``q``; its velocity is ``q_dot`` and its acceleration
+``q_ddot``; constraint multipliers are ``lambda_1``, ``lambda_2``, … . Nothing here is a SymPy
+``Function`` of time: a time derivative is taken with the chain rule,
+
+    d f(q, q_dot, t)/dt = Σ_i (∂f/∂q_i q_dot_i + ∂f/∂q_dot_i q_ddot_i) + ∂f/∂t,
+
+which is exact and far cheaper than differentiating ``Function`` objects.
+"""
+
+from __future__ import annotations
+
+import keyword
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import sympy as sp
+
+NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+MAX_NAME_LENGTH = 64
+
+#: Functions an expression may call: name -> (SymPy callable, number of arguments).
+FUNCTIONS: dict[str, tuple[object, int]] = {
+    "sin": (sp.sin, 1),
+    "cos": (sp.cos, 1),
+    "tan": (sp.tan, 1),
+    "sec": (sp.sec, 1),
+    "csc": (sp.csc, 1),
+    "cot": (sp.cot, 1),
+    "asin": (sp.asin, 1),
+    "acos": (sp.acos, 1),
+    "atan": (sp.atan, 1),
+    "atan2": (sp.atan2, 2),
+    "sinh": (sp.sinh, 1),
+    "cosh": (sp.cosh, 1),
+    "tanh": (sp.tanh, 1),
+    "exp": (sp.exp, 1),
+    "log": (sp.log, 1),
+    "sqrt": (sp.sqrt, 1),
+    "Abs": (sp.Abs, 1),
+    "sign": (sp.sign, 1),
+}
+CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi, "E": sp.E}
+
+# Names a user may not give to a coordinate, parameter, definition, particle or time: our own
+# functions and constants, Python keywords (expressions are Python syntax), and the names that
+# ``sympy.parse_expr`` would read as something other than a plain symbol in our JSON output.
+_SYMPY_CLASHES = {"I", "S", "N", "O", "Q", "oo", "zoo", "nan", "diff", "E", "pi"}
+RESERVED = set(FUNCTIONS) | set(CONSTANTS) | _SYMPY_CLASHES | set(keyword.kwlist)
+_RESERVED_PATTERNS = (
+    (re.compile(r".*_d+ot\Z"), "names ending in '_dot' or '_ddot' are reserved for velocities"),
+    (re.compile(r"lambda_\d+\Z"), "names 'lambda_N' are reserved for constraint multipliers"),
+    (re.compile(r"p_.+\Z"), "names starting 'p_' are reserved for generalized momenta"),
+)
+
+
+def name_problem(name: str) -> str | None:
+    """Why ``name`` cannot name a user's quantity, or ``None`` if it can."""
+    if len(name) > MAX_NAME_LENGTH:
+        return f"name is longer than {MAX_NAME_LENGTH} characters"
+    if not NAME_PATTERN.match(name):
+        return (
+            f"'{name}' is not a valid name (a letter, then letters, digits or '_')"
+        )
+    if name in RESERVED:
+        return f"'{name}' is a reserved name"
+    for pattern, why in _RESERVED_PATTERNS:
+        if pattern.match(name):
+            return f"'{name}' is reserved: {why}"
+    return None
+
+
+def velocity_name(name: str) -> str:
+    return f"{name}_dot"
+
+
+def acceleration_name(name: str) -> str:
+    return f"{name}_ddot"
+
+
+def multiplier(index: int) -> sp.Symbol:
+    """The ``index``-th (1-based) constraint multiplier."""
+    return sp.Symbol(f"lambda_{index}", real=True)
+
+
+@dataclass(frozen=True)
+class State:
+    """The symbols of a system's state: time, coordinates, velocities and accelerations."""
+
+    time: sp.Symbol
+    q: tuple[sp.Symbol, ...]
+    qd: tuple[sp.Symbol, ...]
+    qdd: tuple[sp.Symbol, ...]
+
+    @classmethod
+    def make(cls, time: str, coordinates: Sequence[str]) -> State:
+        return cls(
+            sp.Symbol(time, real=True),
+            tuple(sp.Symbol(c, real=True) for c in coordinates),
+            tuple(sp.Symbol(velocity_name(c), real=True) for c in coordinates),
+            tuple(sp.Symbol(acceleration_name(c), real=True) for c in coordinates),
+        )
+
+    @property
+    def n(self) -> int:
+        return len(self.q)
+
+    def dt(self, expr: sp.Expr) -> sp.Expr:
+        """Total time derivative of ``expr`` (a function of q, q_dot, q_ddot? no: q, q_dot, t).
+
+        Accelerations in ``expr`` are refused by the callers; here they would be treated as
+        constants, which is why they must not be there.
+        """
+        free = expr.free_symbols
+        result: sp.Expr = sp.diff(expr, self.time) if self.time in free else sp.S.Zero
+        for q, qd, qdd in zip(self.q, self.qd, self.qdd, strict=True):
+            if q in free:
+                result += sp.diff(expr, q) * qd
+            if qd in free:
+                result += sp.diff(expr, qd) * qdd
+        return result
+
+    def names(self) -> dict[str, sp.Symbol]:
+        """Every state name an expression may use, mapped to its symbol."""
+        out = {self.time.name: self.time}
+        for s in (*self.q, *self.qd):
+            out[s.name] = s
+        return out

@@ -104,7 +104,21 @@ def tidy(expr: sp.Expr) -> sp.Expr:
         e = pythagoras(e)
         e = trig_combine(e)
         e = pythagoras(expand(e)) if e.has(sp.Pow) else e
-    return smallest([sp.factor_terms(e), e])
+    return smallest([_factor_constants(e), e])
+
+
+def _factor_constants(expr: sp.Expr) -> sp.Expr:
+    """``factor_terms``, but only pulling out factors free of coordinates and velocities.
+
+    ``m*(l**2*theta_dot**2 + l_dot**2)/2`` reads well; ``l*(k*l/2 - g*m*cos(theta))`` does not.
+    Symbols with real (not positive) assumptions are the state; parameters are positive.
+    """
+    factored = sp.factor_terms(expr)
+    coeff, factors = factored.as_coeff_mul()
+    outside = [f for f in factors if not f.is_Add]
+    if any(not s.is_positive for f in outside for s in f.free_symbols):
+        return expr
+    return factored
 
 
 def tidy_ratio(numerator: sp.Expr, denominator: sp.Expr) -> sp.Expr:

@@ -1,0 +1,163 @@
+"""The command line: options in, calls to the library, text out and an exit status.
+
+Exit status: 0 success; 1 a check found differences or a file failed in a batch; 2 bad input
+or usage (``FILE:LINE:COL: error: message`` on stderr); 3 an internal error (one line; the
+traceback with ``--traceback``); 130 interrupted. stdout carries only data; warnings, notes and
+summaries go to stderr. SymPy is imported only inside commands that need it, so ``--help`` is fast.
+"""
+
+from __future__ import annotations
+
+import functools
+import sys
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+import click
+
+from . import __version__
+from .errors import InputError
+
+EXIT_OK = 0
+EXIT_FAILED = 1
+EXIT_INPUT = 2
+EXIT_INTERNAL = 3
+EXIT_INTERRUPTED = 130
+
+EXIT_CODES_HELP = (
+    "Exit status: 0 success; 1 check failed or some file failed; 2 bad input or usage "
+    "(FILE:LINE:COL: error: ...); 3 internal error; 130 interrupted."
+)
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def report_errors(function: F) -> F:
+    """Turn exceptions into messages on stderr and exit statuses, in one place."""
+
+    @functools.wraps(function)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        context = click.get_current_context()
+        traceback = bool(context.find_root().params.get("traceback"))
+        try:
+            return function(*args, **kwargs)
+        except InputError as error:
+            for diagnostic in error.diagnostics:
+                click.echo(str(diagnostic), err=True)
+            sys.exit(EXIT_INPUT)
+        except click.exceptions.Exit:
+            raise
+        except click.ClickException:
+            raise
+        except KeyboardInterrupt:
+            click.echo("lagrange: interrupted", err=True)
+            sys.exit(EXIT_INTERRUPTED)
+        except BrokenPipeError:
+            sys.exit(EXIT_OK)
+        except Exception as error:
+            if traceback:
+                raise
+            message = str(error).splitlines()[0] if str(error) else ""
+            click.echo(
+                f"lagrange: internal error: {type(error).__name__}"
+                + (f": {message}" if message else "")
+                + " (run with --traceback for details)",
+                err=True,
+            )
+            sys.exit(EXIT_INTERNAL)
+
+    return wrapper  # type: ignore[return-value]
+
+
+def warn(where: str, message: str) -> None:
+    """A warning on stderr, in the same shape as errors."""
+    click.echo(f"{where}: warning: {message}", err=True)
+
+
+class _Group(click.Group):
+    def format_epilog(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        super().format_epilog(ctx, formatter)
+
+
+@click.group(cls=_Group, epilog=EXIT_CODES_HELP, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, "--version", prog_name="lagrange")
+@click.option("--traceback", is_flag=True, help="Show the traceback of an internal error.")
+def main(traceback: bool) -> None:
+    """Equations of motion from a short YAML description of a mechanical system."""
+
+
+@main.command(epilog=EXIT_CODES_HELP)
+@click.argument("file", type=click.Path(dir_okay=False, allow_dash=True))
+@click.option(
+    "--format",
+    "fmt",
+    type=click.Choice(["text", "latex", "json", "markdown"]),
+    default=None,
+    help="Output format (default: text).",
+)
+@click.option("--latex", "as_latex", is_flag=True, help="Same as --format latex.")
+@click.option(
+    "--standalone", is_flag=True, help="With LaTeX: a complete document that compiles with pdflatex."
+)
+@click.option(
+    "--solve",
+    type=click.Choice(["auto", "always", "never"]),
+    default="auto",
+    show_default=True,
+    help="Explicit accelerations: 'auto' keeps the mass-matrix form for large systems.",
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False, allow_dash=True),
+    default=None,
+    help="Write to PATH (atomically) instead of stdout.",
+)
+@report_errors
+def derive(
+    file: str, fmt: str | None, as_latex: bool, standalone: bool, solve: str, output: str | None
+) -> None:
+    """Derive the Lagrangian, Euler–Lagrange equations and accelerations of FILE.
+
+    FILE is a system file (YAML), or - for standard input.
+    """
+    if as_latex:
+        if fmt not in (None, "latex"):
+            raise click.UsageError(f"--latex contradicts --format {fmt}")
+        fmt = "latex"
+    if standalone:
+        if fmt not in (None, "latex"):
+            raise click.UsageError("--standalone goes with LaTeX output (--latex)")
+        fmt = "latex"
+    fmt = fmt or "text"
+
+    from .mechanics import derive as derive_system
+    from .model import load_system
+    from .render import render
+
+    system = load_system(file)
+    derivation = derive_system(system, solve=solve)
+    where = "<stdin>" if file == "-" else file
+    for note in derivation.notes:
+        warn(where, note)
+    text = render(derivation, fmt, standalone=standalone)
+    emit(text, output)
+
+
+def emit(text: str, output: str | None) -> None:
+    """Write ``text`` to stdout, or atomically to ``output``."""
+    if output is None or output == "-":
+        click.echo(text, nl=False)
+        return
+    from .fsutil import atomic_write
+
+    try:
+        atomic_write(output, text)
+    except OSError as error:
+        from .errors import Location
+
+        raise InputError(Location(output), f"cannot write output: {error.strerror}") from None
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

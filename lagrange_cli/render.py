@@ -1,0 +1,393 @@
+"""Rendering a derivation: readable Unicode text, LaTeX, Markdown and the JSON contract.
+
+Every function here is pure: a :class:`~lagrange_cli.mechanics.Derivation` in, a string out.
+Time derivatives are shown as dots (θ̇, l̈; ``\\dot{\\theta}``, ``\\ddot{l}``), Greek names as
+letters, ``theta_1`` as θ₁ / ``\\theta_{1}``. JSON expressions use SymPy's own syntax with our
+plain names (``theta_dot``), so ``sympy.parse_expr`` reads them back.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Iterable
+from typing import Any
+
+import sympy as sp
+from sympy.printing.str import StrPrinter
+
+from .mechanics import Derivation
+
+FORMATS = ("text", "latex", "json", "markdown")
+JSON_FORMAT_VERSION = 1
+
+GREEK = (
+    "alpha beta gamma delta epsilon zeta eta theta iota kappa lambda mu nu xi omicron pi rho"
+    " sigma tau upsilon phi chi psi omega"
+).split()
+_GREEK_UNICODE = dict(zip(GREEK, "αβγδεζηθικλμνξοπρστυφχψω", strict=True))
+_GREEK_UNICODE.update(
+    {n.capitalize(): u for n, u in zip(GREEK, "ΑΒΓΔΕΖΗΘΙΚΛΜΝΞΟΠΡΣΤΥΦΧΨΩ", strict=True)}
+)
+_LATEX_GREEK_UPPER = {"Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon",
+                      "Phi", "Psi", "Omega"}  # fmt: skip
+_SUBSCRIPT = str.maketrans("0123456789+-()", "₀₁₂₃₄₅₆₇₈₉₊₋₍₎")
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+# -- names --------------------------------------------------------------------------------------
+def _split(name: str) -> tuple[str, list[str], int]:
+    """``theta_1_ddot`` → ("theta", ["1"], 2): base, subscripts, number of dots."""
+    dots = 0
+    if name.endswith("_ddot"):
+        name, dots = name[: -len("_ddot")], 2
+    elif name.endswith("_dot"):
+        name, dots = name[: -len("_dot")], 1
+    parts = name.split("_")
+    base, subs = parts[0], [p for p in parts[1:] if p]
+    match = re.fullmatch(r"([A-Za-z]+?)(\d+)", base)
+    if match and not subs:
+        base, subs = match.group(1), [match.group(2)]
+    return base, subs, dots
+
+
+def unicode_name(name: str) -> str:
+    """θ̇₁ for ``theta_1_dot``."""
+    base, subs, dots = _split(name)
+    text = _GREEK_UNICODE.get(base, base)
+    if dots:
+        text = text + ("\u0307" if dots == 1 else "\u0308")
+    for sub in subs:
+        text += sub.translate(_SUBSCRIPT) if sub.isdigit() else "_" + sub
+    return text
+
+
+def latex_name(name: str) -> str:
+    r"""``\dot{\theta}_{1}`` for ``theta_1_dot``."""
+    base, subs, dots = _split(name)
+    if base in GREEK or base in _LATEX_GREEK_UPPER:
+        text = "\\" + base
+    elif base == "lambda":
+        text = "\\lambda"
+    elif len(base) == 1:
+        text = base
+    else:
+        text = f"\\mathrm{{{base}}}"
+    if dots:
+        text = ("\\dot{" if dots == 1 else "\\ddot{") + text + "}"
+    if subs:
+        text += "_{" + ",".join(s if s.isdigit() or len(s) == 1 else f"\\mathrm{{{s}}}" for s in subs) + "}"
+    return text
+
+
+def _symbols(d: Derivation, exprs: Iterable[sp.Expr]) -> set[sp.Symbol]:
+    out: set[sp.Symbol] = set()
+    for e in exprs:
+        out |= {s for s in sp.sympify(e).free_symbols if isinstance(s, sp.Symbol)}
+    return out
+
+
+# -- expression printers ------------------------------------------------------------------------
+class _UnicodePrinter(StrPrinter):  # type: ignore[misc]
+    def _print_Symbol(self, expr: sp.Symbol) -> str:
+        return unicode_name(expr.name)
+
+    def _print_Pi(self, expr: sp.Expr) -> str:
+        return "π"
+
+
+def text_expr(expr: sp.Expr) -> str:
+    """One-line Unicode form: ``g·cos(θ) − k·l/m + l·θ̇²``."""
+    s = _UnicodePrinter({"order": None}).doprint(expr)
+    s = s.replace("**", "^")
+    s = re.sub(r"\^(\d+)", lambda m: m.group(1).translate(_SUPERSCRIPT), s)
+    s = s.replace("*", "·").replace(" - ", " − ")
+    return re.sub(r"(^|[(\s])-", lambda m: m.group(1) + "−", s)
+
+
+def latex_expr(expr: sp.Expr) -> str:
+    """LaTeX with dots for time derivatives and our subscripts."""
+    names = {s: latex_name(s.name) for s in sp.sympify(expr).free_symbols}
+    return str(sp.latex(expr, symbol_names=names, mul_symbol=None))
+
+
+def json_expr(expr: sp.Expr) -> str:
+    """SymPy syntax that ``sympy.parse_expr`` reads back (no ``^``)."""
+    return str(sp.sstr(expr, order=None))
+
+
+def _ordered_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...]) -> list[sp.Expr]:
+    """The terms of a sum in reading order: those with the ``leading`` symbols first (in their
+    order), then terms with velocities, then the rest, each group in SymPy's usual order."""
+    terms = sp.Add.make_args(expr) if expr.is_Add else (expr,)
+    ordered = list(sp.Add(*terms).as_ordered_terms()) if expr.is_Add else [expr]
+
+    def rank(term: sp.Expr) -> int:
+        free = term.free_symbols
+        for i, a in enumerate(leading):
+            if a in free:
+                return i
+        if any(s.name.endswith("_dot") for s in free if isinstance(s, sp.Symbol)):
+            return len(leading)
+        return len(leading) + 1
+
+    return sorted(ordered, key=rank)
+
+
+def _sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, sep: str) -> str:
+    """Print a sum term by term in reading order, each acceleration after its coefficient."""
+    expr = sp.sympify(expr)
+    if not expr.is_Add and not any(a in expr.free_symbols for a in leading):
+        return str(printer(expr))
+    parts: list[str] = []
+    for term in _ordered_terms(expr, leading):
+        negative = term.could_extract_minus_sign()
+        magnitude = -term if negative else term
+        text = None
+        for a in leading:
+            if a in magnitude.free_symbols:
+                coefficient = sp.factor_terms(sp.cancel(magnitude / a))
+                if a not in coefficient.free_symbols:
+                    if coefficient == 1:
+                        text = printer(a)
+                    else:
+                        c = printer(coefficient)
+                        if coefficient.is_Add:
+                            c = f"({c})" if sep != " " else f"\\left({c}\\right)"
+                        text = f"{c}{sep}{printer(a)}"
+                break
+        if text is None:
+            text = printer(magnitude)
+            if magnitude.is_Add:
+                text = f"({text})" if sep != " " else f"\\left({text}\\right)"
+        minus = "−" if sep != " " else "-"
+        if not parts:
+            parts.append(f"{minus}{text}" if negative else text)
+        else:
+            parts.append(f" {minus} {text}" if negative else f" + {text}")
+    return "".join(parts)
+
+
+def text_sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> str:
+    """Unicode text of a sum in reading order (accelerations first)."""
+    return _sum(expr, leading, text_expr, "·")
+
+
+def latex_sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> str:
+    """LaTeX of a sum in reading order (accelerations first)."""
+    return _sum(expr, leading, latex_expr, " ")
+
+
+# -- sections -----------------------------------------------------------------------------------
+def _acceleration_pairs(d: Derivation) -> list[tuple[sp.Symbol, sp.Expr]]:
+    if d.accelerations is None:
+        return []
+    return [(qdd, d.accelerations[q]) for q, qdd in zip(d.state.q, d.state.qdd, strict=True)]
+
+
+def _mass_matrix_entries(d: Derivation) -> list[tuple[str, sp.Expr]]:
+    n = d.state.n
+    out = []
+    for i in range(n):
+        for k in range(i, n):
+            if d.mass_matrix[i, k] != 0:
+                out.append((f"{i + 1}{k + 1}" if n < 10 else f"{i + 1},{k + 1}", d.mass_matrix[i, k]))
+    return out
+
+
+def _lead(d: Derivation, i: int) -> tuple[sp.Symbol, ...]:
+    """The accelerations, equation ``i``'s own first: the order its terms are read in."""
+    own = d.state.qdd[i]
+    return (own, *[a for a in d.state.qdd if a != own], *d.multipliers)
+
+
+def _title(d: Derivation) -> str:
+    return d.system.title or d.system.name
+
+
+def render_text(d: Derivation) -> str:
+    s = d.system
+    lines = [f"{s.name}" + (f" — {s.title}" if s.title and s.title != s.name else ""), ""]
+    lines += ["Lagrangian", f"  L = {text_sum(d.lagrangian)}", ""]
+    lines.append("Euler–Lagrange equations")
+    lines += [f"  {text_sum(e, _lead(d, i))} = 0" for i, e in enumerate(d.equations)]
+    if d.multipliers:
+        lines += ["", "Constraints"]
+        lines += [f"  {text_expr(c)} = 0" for c in s.constraints]
+    lines.append("")
+    if d.accelerations is not None:
+        lines.append("Accelerations")
+        lines += [
+            f"  {unicode_name(qdd.name)} = {text_expr(a)}" for qdd, a in _acceleration_pairs(d)
+        ]
+    else:
+        lines.append("Mass-matrix form  M·q̈ = F" + ("" if not d.multipliers else " + Aᵀ·λ"))
+        lines.append(
+            "  q = (" + ", ".join(unicode_name(q.name) for q in d.state.q) + ")"
+        )
+        lines += [f"  M{idx} = {text_expr(e)}" for idx, e in _mass_matrix_entries(d)]
+        lines += [f"  F{i + 1} = {text_expr(e)}" for i, e in enumerate(d.forcing)]
+    return "\n".join(lines) + "\n"
+
+
+def _latex_rows(d: Derivation) -> list[str]:
+    rows = [f"L &= {latex_sum(d.lagrangian)}"]
+    rows.append("\\intertext{Euler--Lagrange equations:}")
+    rows += [f"{latex_sum(e, _lead(d, i))} &= 0" for i, e in enumerate(d.equations)]
+    if d.multipliers:
+        rows.append("\\intertext{Constraints:}")
+        rows += [f"{latex_expr(c)} &= 0" for c in d.system.constraints]
+    if d.accelerations is not None:
+        rows.append("\\intertext{Accelerations:}")
+        rows += [
+            f"{latex_name(qdd.name)} &= {latex_expr(a)}" for qdd, a in _acceleration_pairs(d)
+        ]
+    else:
+        rows.append(
+            "\\intertext{Mass-matrix form $M\\ddot{q} = F$, with $q = ("
+            + ", ".join(latex_name(q.name) for q in d.state.q)
+            + ")$:}"
+        )
+        rows += [f"M_{{{idx}}} &= {latex_expr(e)}" for idx, e in _mass_matrix_entries(d)]
+        rows += [f"F_{{{i + 1}}} &= {latex_expr(e)}" for i, e in enumerate(d.forcing)]
+    return rows
+
+
+def _join_rows(rows: list[str]) -> str:
+    out: list[str] = []
+    for i, row in enumerate(rows):
+        last = i == len(rows) - 1
+        nxt = rows[i + 1] if not last else ""
+        if row.startswith("\\intertext") or last or nxt.startswith("\\intertext"):
+            out.append("  " + row)
+        else:
+            out.append("  " + row + " \\\\")
+    return "\n".join(out)
+
+
+def render_latex(d: Derivation, standalone: bool = False) -> str:
+    body = "\\begin{align*}\n" + _join_rows(_latex_rows(d)) + "\n\\end{align*}\n"
+    if not standalone:
+        return f"% {d.system.name}: Lagrangian, equations of motion, accelerations\n" + body
+    title = _latex_escape(_title(d))
+    description = (
+        f"\n{_latex_escape(d.system.description)}\n" if d.system.description else ""
+    )
+    return (
+        "\\documentclass{article}\n"
+        "\\usepackage[utf8]{inputenc}\n"
+        "\\usepackage{amsmath}\n"
+        "\\usepackage[margin=2cm]{geometry}\n"
+        "\\allowdisplaybreaks\n"
+        "\\begin{document}\n"
+        f"\\section*{{{title}}}\n{description}\n"
+        f"{body}"
+        "\\end{document}\n"
+    )
+
+
+def _latex_escape(text: str) -> str:
+    table = {
+        "\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "#": r"\#",
+        "_": r"\_", "%": r"\%", "^": r"\^{}", "~": r"\~{}",
+    }  # fmt: skip
+    return "".join(table.get(c, c) for c in text)
+
+
+def render_markdown(d: Derivation) -> str:
+    s = d.system
+    parts = [f"# {_title(d)}", ""]
+    if s.description:
+        parts += [s.description.strip(), ""]
+    parts += [
+        "Coordinates: " + ", ".join(f"${latex_name(q.name)}$" for q in d.state.q),
+        "",
+    ]
+    if s.parameters:
+        parts += ["| parameter | value | description |", "|---|---|---|"]
+        for p in s.parameters:
+            value = "" if p.value is None else f"{p.value:g}"
+            parts.append(f"| ${latex_name(p.name)}$ | {value} | {p.description} |")
+        parts.append("")
+    parts += ["## Lagrangian", "", f"$$L = {latex_sum(d.lagrangian)}$$", ""]
+    parts += ["## Euler–Lagrange equations", ""]
+    parts += [
+        _md_block([f"{latex_sum(e, _lead(d, i))} &= 0" for i, e in enumerate(d.equations)]),
+        "",
+    ]
+    if d.multipliers:
+        parts += ["## Constraints", ""]
+        parts += [_md_block([f"{latex_expr(c)} &= 0" for c in s.constraints]), ""]
+    if d.accelerations is not None:
+        parts += ["## Accelerations", ""]
+        parts += [
+            _md_block(
+                [f"{latex_name(qdd.name)} &= {latex_expr(a)}" for qdd, a in _acceleration_pairs(d)]
+            ),
+            "",
+        ]
+    else:
+        parts += ["## Mass-matrix form $M\\ddot{q} = F$", ""]
+        rows = [f"M_{{{idx}}} &= {latex_expr(e)}" for idx, e in _mass_matrix_entries(d)]
+        rows += [f"F_{{{i + 1}}} &= {latex_expr(e)}" for i, e in enumerate(d.forcing)]
+        parts += [_md_block(rows), ""]
+    return "\n".join(parts)
+
+
+def _md_block(rows: list[str]) -> str:
+    if len(rows) == 1:
+        return "$$" + rows[0].replace(" &= ", " = ") + "$$"
+    return "$$\n\\begin{aligned}\n" + " \\\\\n".join(rows) + "\n\\end{aligned}\n$$"
+
+
+def to_json_dict(d: Derivation) -> dict[str, Any]:
+    """The JSON contract (format v1). Keys are only ever added, never changed or removed."""
+    s = d.system
+    st = d.state
+    accelerations = None
+    if d.accelerations is not None:
+        accelerations = {q.name: json_expr(d.accelerations[q]) for q in st.q}
+    return {
+        "name": s.name,
+        "time": st.time.name,
+        "coordinates": [q.name for q in st.q],
+        "parameters": sorted(p.name for p in s.parameters),
+        "lagrangian": json_expr(d.lagrangian),
+        "equations": [json_expr(e) for e in d.equations],
+        "accelerations": accelerations,
+        "format_version": JSON_FORMAT_VERSION,
+        "title": s.title,
+        "velocities": [q.name for q in st.qd],
+        "multipliers": [m.name for m in d.multipliers],
+        "kinetic": json_expr(d.kinetic),
+        "potential": json_expr(d.potential),
+        "mass_matrix": [[json_expr(d.mass_matrix[i, k]) for k in range(st.n)] for i in range(st.n)],
+        "forcing": [json_expr(e) for e in d.forcing],
+        "constraints": [json_expr(c) for c in s.constraints],
+        "constraint_jacobian": [
+            [json_expr(d.constraint_jacobian[j, i]) for i in range(st.n)]
+            for j in range(len(d.multipliers))
+        ],
+        "constraint_bias": [json_expr(e) for e in d.constraint_bias],
+        "solve_status": d.solve_status,
+        "parameter_values": {p.name: p.value for p in s.parameters if p.value is not None},
+        "initial": dict(s.initial),
+        "notes": list(d.notes),
+    }
+
+
+def render_json(d: Derivation) -> str:
+    return json.dumps(to_json_dict(d), indent=2, ensure_ascii=False) + "\n"
+
+
+def render(d: Derivation, fmt: str, *, standalone: bool = False) -> str:
+    """The derivation ``d`` in format ``fmt`` (one of :data:`FORMATS`)."""
+    if fmt == "text":
+        return render_text(d)
+    if fmt == "latex":
+        return render_latex(d, standalone=standalone)
+    if fmt == "json":
+        return render_json(d)
+    if fmt == "markdown":
+        return render_markdown(d)
+    raise ValueError(f"unknown format {fmt!r}")

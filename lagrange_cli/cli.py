@@ -74,9 +74,26 @@ def warn(where: str, message: str) -> None:
     click.echo(f"{where}: warning: {message}", err=True)
 
 
+#: Commands that live in their own modules, imported only when used (or listed by --help).
+#: Each module keeps its heavy imports inside the command function.
+LAZY_COMMANDS: dict[str, str] = {}
+
+
 class _Group(click.Group):
-    def format_epilog(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
-        super().format_epilog(ctx, formatter)
+    """A group whose commands beyond ``derive`` are imported lazily from their modules."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted({*super().list_commands(ctx), *LAZY_COMMANDS})
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name in LAZY_COMMANDS:
+            import importlib
+
+            module_name, attribute = LAZY_COMMANDS[cmd_name].split(":")
+            command = getattr(importlib.import_module(module_name), attribute)
+            assert isinstance(command, click.Command)
+            return command
+        return super().get_command(ctx, cmd_name)
 
 
 @click.group(cls=_Group, epilog=EXIT_CODES_HELP, context_settings={"help_option_names": ["-h", "--help"]})

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
 import sympy as sp
@@ -33,6 +34,27 @@ _LATEX_GREEK_UPPER = {"Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", 
                       "Phi", "Psi", "Omega"}  # fmt: skip
 _SUBSCRIPT = str.maketrans("0123456789+-()", "₀₁₂₃₄₅₆₇₈₉₊₋₍₎")
 _SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+@dataclass(frozen=True)
+class Section:
+    """An extra block of results (the Hamiltonian, conserved quantities, modes, …) that a
+    feature adds to every format. ``rows`` are ``(lhs, rhs)`` pairs of SymPy expressions or
+    strings (strings are printed as they are); ``json`` is merged into the JSON object (new keys
+    only: the contract never changes a key)."""
+
+    title: str
+    rows: tuple[tuple[Any, Any], ...] = ()
+    text_notes: tuple[str, ...] = ()
+    json: dict[str, Any] = field(default_factory=dict)
+
+
+def _text_side(x: Any) -> str:
+    return x if isinstance(x, str) else text_sum(x)
+
+
+def _latex_side(x: Any) -> str:
+    return x if isinstance(x, str) else latex_sum(x)
 
 
 # -- names --------------------------------------------------------------------------------------
@@ -205,7 +227,7 @@ def _title(d: Derivation) -> str:
     return d.system.title or d.system.name
 
 
-def render_text(d: Derivation) -> str:
+def render_text(d: Derivation, sections: Sequence[Section] = ()) -> str:
     s = d.system
     lines = [f"{s.name}" + (f" — {s.title}" if s.title and s.title != s.name else ""), ""]
     lines += ["Lagrangian", f"  L = {text_sum(d.lagrangian)}", ""]
@@ -227,10 +249,14 @@ def render_text(d: Derivation) -> str:
         )
         lines += [f"  M{idx} = {text_expr(e)}" for idx, e in _mass_matrix_entries(d)]
         lines += [f"  F{i + 1} = {text_expr(e)}" for i, e in enumerate(d.forcing)]
+    for section in sections:
+        lines += ["", section.title]
+        lines += [f"  {_text_side(a)} = {_text_side(b)}" for a, b in section.rows]
+        lines += [f"  {note}" for note in section.text_notes]
     return "\n".join(lines) + "\n"
 
 
-def _latex_rows(d: Derivation) -> list[str]:
+def _latex_rows(d: Derivation, sections: Sequence[Section] = ()) -> list[str]:
     rows = [f"L &= {latex_sum(d.lagrangian)}"]
     rows.append("\\intertext{Euler--Lagrange equations:}")
     rows += [f"{latex_sum(e, _lead(d, i))} &= 0" for i, e in enumerate(d.equations)]
@@ -250,6 +276,10 @@ def _latex_rows(d: Derivation) -> list[str]:
         )
         rows += [f"M_{{{idx}}} &= {latex_expr(e)}" for idx, e in _mass_matrix_entries(d)]
         rows += [f"F_{{{i + 1}}} &= {latex_expr(e)}" for i, e in enumerate(d.forcing)]
+    for section in sections:
+        if section.rows:
+            rows.append(f"\\intertext{{{_latex_escape(section.title)}:}}")
+            rows += [f"{_latex_side(a)} &= {_latex_side(b)}" for a, b in section.rows]
     return rows
 
 
@@ -265,8 +295,10 @@ def _join_rows(rows: list[str]) -> str:
     return "\n".join(out)
 
 
-def render_latex(d: Derivation, standalone: bool = False) -> str:
-    body = "\\begin{align*}\n" + _join_rows(_latex_rows(d)) + "\n\\end{align*}\n"
+def render_latex(
+    d: Derivation, standalone: bool = False, sections: Sequence[Section] = ()
+) -> str:
+    body = "\\begin{align*}\n" + _join_rows(_latex_rows(d, sections)) + "\n\\end{align*}\n"
     if not standalone:
         return f"% {d.system.name}: Lagrangian, equations of motion, accelerations\n" + body
     title = _latex_escape(_title(d))
@@ -294,7 +326,7 @@ def _latex_escape(text: str) -> str:
     return "".join(table.get(c, c) for c in text)
 
 
-def render_markdown(d: Derivation) -> str:
+def render_markdown(d: Derivation, sections: Sequence[Section] = ()) -> str:
     s = d.system
     parts = [f"# {_title(d)}", ""]
     if s.description:
@@ -331,6 +363,11 @@ def render_markdown(d: Derivation) -> str:
         rows = [f"M_{{{idx}}} &= {latex_expr(e)}" for idx, e in _mass_matrix_entries(d)]
         rows += [f"F_{{{i + 1}}} &= {latex_expr(e)}" for i, e in enumerate(d.forcing)]
         parts += [_md_block(rows), ""]
+    for section in sections:
+        parts += [f"## {section.title}", ""]
+        if section.rows:
+            parts += [_md_block([f"{_latex_side(a)} &= {_latex_side(b)}" for a, b in section.rows]), ""]
+        parts += [*section.text_notes, ""] if section.text_notes else []
     return "\n".join(parts)
 
 
@@ -376,18 +413,26 @@ def to_json_dict(d: Derivation) -> dict[str, Any]:
     }
 
 
-def render_json(d: Derivation) -> str:
-    return json.dumps(to_json_dict(d), indent=2, ensure_ascii=False) + "\n"
+def render_json(d: Derivation, sections: Sequence[Section] = ()) -> str:
+    data = to_json_dict(d)
+    for section in sections:
+        clash = set(section.json) & set(data)
+        if clash:
+            raise ValueError(f"section {section.title!r} would overwrite JSON keys {sorted(clash)}")
+        data.update(section.json)
+    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
-def render(d: Derivation, fmt: str, *, standalone: bool = False) -> str:
-    """The derivation ``d`` in format ``fmt`` (one of :data:`FORMATS`)."""
+def render(
+    d: Derivation, fmt: str, *, standalone: bool = False, sections: Sequence[Section] = ()
+) -> str:
+    """The derivation ``d`` in format ``fmt`` (one of :data:`FORMATS`), with extra sections."""
     if fmt == "text":
-        return render_text(d)
+        return render_text(d, sections)
     if fmt == "latex":
-        return render_latex(d, standalone=standalone)
+        return render_latex(d, standalone=standalone, sections=sections)
     if fmt == "json":
-        return render_json(d)
+        return render_json(d, sections)
     if fmt == "markdown":
-        return render_markdown(d)
+        return render_markdown(d, sections)
     raise ValueError(f"unknown format {fmt!r}")

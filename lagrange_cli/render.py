@@ -138,11 +138,23 @@ def json_expr(expr: sp.Expr) -> str:
     return str(sp.sstr(expr, order=None))
 
 
+def _flat_terms(expr: sp.Expr) -> list[sp.Expr]:
+    """The terms of a sum, with a number times a sum distributed (``3*(a + b)`` → 3a, 3b)."""
+    out: list[sp.Expr] = []
+    for term in sp.Add.make_args(expr):
+        coefficient, rest = term.as_coeff_Mul()
+        if rest.is_Add and coefficient.is_Rational:
+            out.extend(coefficient * t for t in rest.args)
+        else:
+            out.append(term)
+    return out
+
+
 def _ordered_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...]) -> list[sp.Expr]:
     """The terms of a sum in reading order: those with the ``leading`` symbols first (in their
     order), then terms with velocities, then the rest, each group in SymPy's usual order."""
-    terms = sp.Add.make_args(expr) if expr.is_Add else (expr,)
-    ordered = list(sp.Add(*terms).as_ordered_terms()) if expr.is_Add else [expr]
+    terms = _flat_terms(expr)
+    ordered = list(sp.Add(*terms, evaluate=False).as_ordered_terms()) if len(terms) > 1 else terms
 
     def rank(term: sp.Expr) -> int:
         free = term.free_symbols
@@ -156,33 +168,18 @@ def _ordered_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...]) -> list[sp.Exp
     return sorted(ordered, key=rank)
 
 
-def _sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, sep: str) -> str:
+def _sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bool) -> str:
     """Print a sum term by term in reading order, each acceleration after its coefficient."""
     expr = sp.sympify(expr)
     if not expr.is_Add and not any(a in expr.free_symbols for a in leading):
-        return str(printer(expr))
+        if not (expr.as_coeff_Mul()[1].is_Add and expr.as_coeff_Mul()[0].is_Rational):
+            return str(printer(expr))
+    minus = "-" if latex else "−"
     parts: list[str] = []
     for term in _ordered_terms(expr, leading):
         negative = term.could_extract_minus_sign()
         magnitude = -term if negative else term
-        text = None
-        for a in leading:
-            if a in magnitude.free_symbols:
-                coefficient = sp.factor_terms(sp.cancel(magnitude / a))
-                if a not in coefficient.free_symbols:
-                    if coefficient == 1:
-                        text = printer(a)
-                    else:
-                        c = printer(coefficient)
-                        if coefficient.is_Add:
-                            c = f"({c})" if sep != " " else f"\\left({c}\\right)"
-                        text = f"{c}{sep}{printer(a)}"
-                break
-        if text is None:
-            text = printer(magnitude)
-            if magnitude.is_Add:
-                text = f"({text})" if sep != " " else f"\\left({text}\\right)"
-        minus = "−" if sep != " " else "-"
+        text = _term(magnitude, leading, printer, latex)
         if not parts:
             parts.append(f"{minus}{text}" if negative else text)
         else:
@@ -190,14 +187,45 @@ def _sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, sep: str) 
     return "".join(parts)
 
 
+def _term(term: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bool) -> str:
+    """One positive term; a leading symbol is written after its coefficient (m·l̈, not l̈·m)."""
+
+    def wrap(x: str) -> str:
+        return f"\\left({x}\\right)" if latex else f"({x})"
+
+    for a in leading:
+        if a not in term.free_symbols:
+            continue
+        coefficient = sp.factor_terms(sp.cancel(term / a))
+        if a in coefficient.free_symbols:
+            break
+        if coefficient == 1:
+            return str(printer(a))
+        numerator, denominator = sp.fraction(coefficient)
+        if latex:
+            c = printer(coefficient)
+            return f"{wrap(c) if coefficient.is_Add else c} {printer(a)}"
+        if numerator == 1:
+            return f"{printer(a)}/{printer(denominator)}"
+        n = printer(numerator)
+        n = wrap(n) if numerator.is_Add else n
+        tail = ""
+        if denominator != 1:
+            d = printer(denominator)
+            tail = "/" + (wrap(d) if denominator.is_Add or denominator.is_Mul else d)
+        return f"{n}·{printer(a)}{tail}"
+    text = str(printer(term))
+    return wrap(text) if term.is_Add else text
+
+
 def text_sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> str:
     """Unicode text of a sum in reading order (accelerations first)."""
-    return _sum(expr, leading, text_expr, "·")
+    return _sum(expr, leading, text_expr, latex=False)
 
 
 def latex_sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> str:
     """LaTeX of a sum in reading order (accelerations first)."""
-    return _sum(expr, leading, latex_expr, " ")
+    return _sum(expr, leading, latex_expr, latex=True)
 
 
 # -- sections -----------------------------------------------------------------------------------

@@ -312,11 +312,12 @@ def _latex_rows(d: Derivation, sections: Sequence[Section] = ()) -> list[str]:
 
 
 def _join_rows(rows: list[str]) -> str:
+    r"""Rows of an ``align*``: each equation ends in ``\`` except the last; ``\intertext``
+    lines stand between two equations and end in nothing."""
     out: list[str] = []
     for i, row in enumerate(rows):
         last = i == len(rows) - 1
-        nxt = rows[i + 1] if not last else ""
-        if row.startswith("\\intertext") or last or nxt.startswith("\\intertext"):
+        if row.startswith("\\intertext") or last:
             out.append("  " + row)
         else:
             out.append("  " + row + " \\\\")
@@ -346,12 +347,40 @@ def render_latex(
     )
 
 
+_LATEX_TEXT = {
+    "\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "#": r"\#",
+    "_": r"\_", "%": r"\%", "^": r"\^{}", "~": r"\~{}", "<": r"\textless{}", ">": r"\textgreater{}",
+    "·": r"$\cdot$", "−": "-", "–": "--", "—": "---", "×": r"$\times$", "²": r"$^2$",
+    "³": r"$^3$", "≤": r"$\le$", "≥": r"$\ge$", "≈": r"$\approx$", "°": r"$^\circ$",
+    "’": "'", "‘": "`", "“": "``", "”": "''", "…": r"\ldots{}", "→": r"$\to$",
+}  # fmt: skip
+
+
 def _latex_escape(text: str) -> str:
-    table = {
-        "\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "#": r"\#",
-        "_": r"\_", "%": r"\%", "^": r"\^{}", "~": r"\~{}",
-    }  # fmt: skip
-    return "".join(table.get(c, c) for c in text)
+    """Plain text safe for pdflatex: specials escaped, Greek letters as math, accents dropped.
+
+    pdflatex with the standard fonts has no glyph for most of Unicode, so a description written
+    with θ or é must still compile: Greek becomes ``$\\theta$``, accents are removed (NFKD).
+    """
+    import unicodedata
+
+    greek = {u: n for n, u in _GREEK_UNICODE.items() if n[0].islower() or n in _LATEX_GREEK_UPPER}
+    out = []
+    for char in text:
+        if char in _LATEX_TEXT:
+            out.append(_LATEX_TEXT[char])
+        elif char in greek:
+            out.append(f"$\\{greek[char]}$")
+        elif ord(char) < 128:
+            out.append(char)
+        elif unicodedata.combining(char):
+            continue
+        else:
+            plain = "".join(
+                c for c in unicodedata.normalize("NFKD", char) if not unicodedata.combining(c)
+            )
+            out.append(plain if plain.isascii() and plain else "?")
+    return "".join(out)
 
 
 def render_markdown(d: Derivation, sections: Sequence[Section] = ()) -> str:

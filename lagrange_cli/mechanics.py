@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from . import rigid3d
 from .model import System
 from .simplification import normalize_equation, ops, tidy, tidy_ratio
 from .symbols import State, multiplier
@@ -82,6 +83,7 @@ def kinetic_energy(system: System) -> sp.Expr:
     total = system.kinetic
     for weight, component in _components(system):
         total += weight * s.dt(component) ** 2 / 2
+    total += rigid3d.rotational_energy(system)  # 3-D bodies: ½ ωᵀ I ω (issue 8)
     return total
 
 
@@ -103,6 +105,7 @@ def equations_of_motion(
     M = sp.zeros(n, n)
     F = sp.zeros(n, 1)
     general = system.kinetic - system.potential
+    general += rigid3d.rotational_energy(system)  # 3-D bodies: ½ ωᵀ I ω, by the general rule
     moving = set(s.q) | set(s.qd) | {s.time}
     for weight, c in _components(system):
         if weight.free_symbols & moving:

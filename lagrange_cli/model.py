@@ -37,13 +37,15 @@ class Parameter:
 
 @dataclass(frozen=True)
 class Body:
-    """A point mass (``inertia`` is None) or a planar rigid body."""
+    """A point mass (``inertia`` is None), a planar rigid body, or a 3-D one (``rotation``)."""
 
     name: str
     mass: sp.Expr
     position: tuple[sp.Expr, ...]
     inertia: sp.Expr | None = None
     angle: sp.Expr | None = None
+    rotation: sp.ImmutableMatrix | None = None  # 3-D: R(q, t), body axes as columns
+    inertia_tensor: sp.ImmutableMatrix | None = None  # 3-D: about the centre, in body axes
 
 
 @dataclass(frozen=True)
@@ -295,7 +297,41 @@ class _Builder:
                 return None
         if mass is None or any(p is None for p in position):
             return None
+        if spec.orientation is not None:
+            return self.body3d(spec, label, mass, tuple(p for p in position if p is not None))
         return Body(label, mass, tuple(p for p in position if p is not None), inertia, angle)
+
+    def body3d(
+        self, spec: BodySpec, label: str, mass: sp.Expr, position: tuple[sp.Expr, ...]
+    ) -> Body | None:
+        """A 3-D rigid body: its rotation matrix and inertia tensor (issue 8)."""
+        from . import rigid3d
+
+        orientation = spec.orientation
+        assert orientation is not None
+        what = f"orientation of '{label}'"
+        components = [self.expr(c, f"inertia of '{label}'", velocities=False)
+                      for c in spec.inertia_components]  # fmt: skip
+        if orientation.matrix:
+            cells = [[self.expr(c, what, velocities=False) for c in row]
+                     for row in orientation.matrix]  # fmt: skip
+            if any(c is None for row in cells for c in row) or None in components:
+                return None
+            rotation = sp.ImmutableMatrix(cells)
+            problem = rigid3d.rotation_problem(rotation)
+            if problem:
+                self.errors.error(self.source.location(orientation.node), problem)
+                return None
+        else:
+            assert orientation.sequence is not None
+            angles = [self.expr(a, what, velocities=False) for a in orientation.angles]
+            if None in angles or None in components:
+                return None
+            rotation = rigid3d.sequence_rotation(
+                orientation.sequence.value, tuple(a for a in angles if a is not None)
+            )
+        tensor = rigid3d.inertia_matrix(tuple(c for c in components if c is not None))
+        return Body(label, mass, position, rotation=rotation, inertia_tensor=tensor)
 
     # -- numbers -------------------------------------------------------------------------------
     def number(self, text: Text, scope: dict[str, sp.Expr], what: str) -> float | None:

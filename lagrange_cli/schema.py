@@ -59,9 +59,9 @@ KEYS: tuple[Key, ...] = (
     ),
     Key(
         "rigid_bodies",
-        "mapping name -> {mass, position, inertia, angle}",
+        "mapping name -> {mass, position, inertia, angle | orientation}",
         default="none",
-        doc="planar rigid bodies: centre-of-mass position, inertia about it, rotation angle",
+        doc="rigid bodies: planar (inertia, angle) or 3-D (inertia tensor, orientation)",
     ),
     Key("kinetic", "expression", default="0", doc="extra kinetic energy added to T"),
     Key("potential", "expression", default="0", doc="potential energy U"),
@@ -105,8 +105,30 @@ RIGID_BODY_KEYS: tuple[Key, ...] = (
         required=True,
         doc="Cartesian position of the centre of mass",
     ),
-    Key("inertia", "expression", required=True, doc="moment of inertia about the centre of mass"),
-    Key("angle", "expression", required=True, doc="rotation angle of the body in the plane"),
+    Key(
+        "inertia",
+        "expression, or list of 3 or 6 expressions",
+        required=True,
+        doc="inertia about the centre of mass: a moment (planar), or 3 principal moments or"
+        " [Ixx, Iyy, Izz, Ixy, Iyz, Izx] tensor entries in body axes (3-D)",
+    ),
+    Key("angle", "expression", doc="rotation angle of a planar body (planar bodies only)"),
+    Key(
+        "orientation",
+        "mapping {sequence, angles} or {matrix}",
+        doc="orientation of a 3-D body (instead of 'angle')",
+    ),
+)
+
+#: Keys of a 3-D body's ``orientation`` (issue 8): {sequence, angles} or {matrix}.
+ORIENTATION_KEYS: tuple[Key, ...] = (
+    Key("sequence", "text", doc="Euler or Tait–Bryan axes, e.g. ZXZ or ZYX: body-fixed rotations"),
+    Key("angles", "list of 3 expressions", doc="the three rotation angles, in sequence order"),
+    Key(
+        "matrix",
+        "list of 3 rows of 3 expressions",
+        doc="rotation matrix R whose columns are the body axes in the fixed frame",
+    ),
 )
 
 SUBTABLES: dict[str, tuple[Key, ...]] = {
@@ -142,6 +164,18 @@ class BodySpec:
     node: yaml.Node
     inertia: Text | None = None
     angle: Text | None = None
+    inertia_components: tuple[Text, ...] = ()  # a 3-D body's 3 or 6 inertia entries
+    orientation: OrientationSpec | None = None  # a 3-D body's orientation
+
+
+@dataclass(frozen=True)
+class OrientationSpec:
+    """A 3-D body's orientation: a rotation ``sequence`` with ``angles``, or a ``matrix``."""
+
+    node: yaml.Node
+    sequence: Text | None = None
+    angles: tuple[Text, ...] = ()
+    matrix: tuple[tuple[Text, ...], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -342,13 +376,44 @@ class _Validator:
             mass = self.scalar(items["mass"], "an expression for the mass")
             position = self.position(items["position"])
             inertia = angle = None
-            if "inertia" in items:
+            components: tuple[Text, ...] = ()
+            orientation = None
+            if "inertia" in items and "orientation" in items:  # a 3-D body (issue 8)
+                if "angle" in items:
+                    self.fail(
+                        items["angle"],
+                        "a body has either 'angle' (planar) or 'orientation' (3-D), not both",
+                    )
+                components = self.inertia_components(items["inertia"])
+                orientation = self.orientation(items["orientation"])
+                if not components or orientation is None:
+                    continue
+            elif "inertia" in items:
+                if "angle" not in items:
+                    self.fail(value, "a rigid body needs 'angle' (planar) or 'orientation' (3-D)")
+                    continue
+                if isinstance(items["inertia"], yaml.SequenceNode):
+                    self.fail(
+                        items["inertia"],
+                        "a list of moments of inertia needs 'orientation' (a 3-D body);"
+                        " a planar body, with 'angle', has one moment of inertia",
+                    )
+                    continue
                 inertia = self.scalar(items["inertia"], "an expression for the inertia")
                 angle = self.scalar(items["angle"], "an expression for the angle")
             if mass is None or position is None:
                 continue
             out.append(
-                BodySpec(Text(key_node.value, key_node), mass, position, value, inertia, angle)
+                BodySpec(
+                    Text(key_node.value, key_node),
+                    mass,
+                    position,
+                    value,
+                    inertia,
+                    angle,
+                    inertia_components=components,
+                    orientation=orientation,
+                )
             )
         return tuple(out)
 
@@ -363,6 +428,73 @@ class _Validator:
         if any(p is None for p in parts):
             return None
         return tuple(p for p in parts if p is not None)
+
+    # -- 3-D rigid bodies (issue 8) ----------------------------------------------------------
+    def inertia_components(self, node: yaml.Node) -> tuple[Text, ...]:
+        if not isinstance(node, yaml.SequenceNode) or len(node.value) not in (3, 6):
+            got = (
+                f"{len(node.value)} entries" if isinstance(node, yaml.SequenceNode) else kind(node)
+            )
+            self.fail(
+                node,
+                "a 3-D body's inertia is a list of 3 principal moments [I1, I2, I3] or of 6"
+                f" components [Ixx, Iyy, Izz, Ixy, Iyz, Izx], got {got}",
+            )
+            return ()
+        parts = [self.scalar(item, "an expression") for item in node.value]
+        return tuple(p for p in parts if p is not None) if all(parts) else ()
+
+    def orientation(self, node: yaml.Node) -> OrientationSpec | None:
+        if not isinstance(node, yaml.MappingNode):
+            self.fail(
+                node, f"expected a mapping {{sequence, angles}} or {{matrix}}, got {kind(node)}"
+            )
+            return None
+        known = len(self.errors.diagnostics)
+        items = self.mapping_items(node, ORIENTATION_KEYS, "key of orientation")
+        misspelt = len(self.errors.diagnostics) > known
+        if "matrix" in items:
+            if "sequence" in items or "angles" in items:
+                self.fail(node, "give either 'sequence' and 'angles', or 'matrix', not both")
+                return None
+            rows = items["matrix"]
+            if (
+                not isinstance(rows, yaml.SequenceNode)
+                or len(rows.value) != 3
+                or not all(
+                    isinstance(r, yaml.SequenceNode) and len(r.value) == 3 for r in rows.value
+                )
+            ):
+                self.fail(rows, "a rotation matrix is a list of 3 rows of 3 expressions")
+                return None
+            cells = [[self.scalar(c, "an expression") for c in r.value] for r in rows.value]
+            if not all(c for row in cells for c in row):
+                return None
+            matrix = tuple(tuple(c for c in row if c is not None) for row in cells)
+            return OrientationSpec(node, matrix=matrix)
+        if "sequence" not in items or "angles" not in items:
+            if not misspelt:
+                self.fail(node, "an orientation needs 'sequence' and 'angles' (or a 'matrix')")
+            return None
+        sequence = self.scalar(items["sequence"], "a rotation sequence such as ZXZ")
+        if sequence is not None:
+            axes = sequence.value.upper()
+            if not (len(axes) == 3 and set(axes) <= set("XYZ") and axes[0] != axes[1] != axes[2]):
+                self.fail(
+                    items["sequence"],
+                    f"'{sequence.value}' is not a rotation sequence: use three of X, Y, Z with no"
+                    " axis twice in a row, e.g. ZXZ (Euler angles) or ZYX (Tait–Bryan angles)",
+                )
+                sequence = None
+        angles = items["angles"]
+        if not isinstance(angles, yaml.SequenceNode) or len(angles.value) != 3:
+            got = f"{len(angles.value)}" if isinstance(angles, yaml.SequenceNode) else kind(angles)
+            self.fail(angles, f"expected a list of 3 angles, got {got}")
+            return None
+        parts = [self.scalar(a, "an expression for an angle") for a in angles.value]
+        if sequence is None or not all(parts):
+            return None
+        return OrientationSpec(node, sequence, tuple(p for p in parts if p is not None))
 
     def key_particles(self, node: yaml.Node) -> tuple[BodySpec, ...]:
         return self._bodies(node, PARTICLE_KEYS, "particles")

@@ -1,0 +1,13 @@
+name: free_fall
+title: Free fall
+description: >-
+  A single particle of mass m moving freely in a vertical plane under gravity; the first example
+  of the blog post. Expected: x'' = 0 and y'' = -g.
+coordinates: [x, y]
+parameters:
+  m: {value: 1.0, description: particle mass}
+  g: {value: 9.81, description: gravitational acceleration}
+particles:
+  ball: {mass: m, position: [x, y]}
+potential: m*g*y
+initial: {x: 0, y: 10, x_dot: 2, y_dot: 0}

@@ -1,0 +1,17 @@
+name: simple_pendulum
+title: Simple pendulum
+description: >-
+  A point mass m on a massless rigid rod of length l, angle theta from the downward vertical.
+  Expected: theta'' = -(g/l) sin(theta).
+coordinates: [theta]
+parameters:
+  m: {value: 1.0, description: bob mass}
+  l: {value: 1.0, description: rod length}
+  g: {value: 9.81, description: gravitational acceleration}
+definitions:
+  x: l*sin(theta)
+  y: -l*cos(theta)
+particles:
+  bob: {mass: m, position: [x, y]}
+potential: m*g*y
+initial: {theta: 1.0, theta_dot: 0}

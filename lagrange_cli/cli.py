@@ -96,7 +96,9 @@ class _Group(click.Group):
         return super().get_command(ctx, cmd_name)
 
 
-@click.group(cls=_Group, epilog=EXIT_CODES_HELP, context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(
+    cls=_Group, epilog=EXIT_CODES_HELP, context_settings={"help_option_names": ["-h", "--help"]}
+)
 @click.version_option(__version__, "--version", prog_name="lagrange")
 @click.option("--traceback", is_flag=True, help="Show the traceback of an internal error.")
 def main(traceback: bool) -> None:
@@ -114,7 +116,9 @@ def main(traceback: bool) -> None:
 )
 @click.option("--latex", "as_latex", is_flag=True, help="Same as --format latex.")
 @click.option(
-    "--standalone", is_flag=True, help="With LaTeX: a complete document that compiles with pdflatex."
+    "--standalone",
+    is_flag=True,
+    help="With LaTeX: a complete document that compiles with pdflatex.",
 )
 @click.option(
     "--solve",

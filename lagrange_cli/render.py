@@ -22,10 +22,32 @@ from .mechanics import Derivation
 FORMATS = ("text", "latex", "json", "markdown")
 JSON_FORMAT_VERSION = 1
 
-GREEK = (
-    "alpha beta gamma delta epsilon zeta eta theta iota kappa lambda mu nu xi omicron pi rho"
-    " sigma tau upsilon phi chi psi omega"
-).split()
+GREEK = [
+    "alpha",
+    "beta",
+    "gamma",
+    "delta",
+    "epsilon",
+    "zeta",
+    "eta",
+    "theta",
+    "iota",
+    "kappa",
+    "lambda",
+    "mu",
+    "nu",
+    "xi",
+    "omicron",
+    "pi",
+    "rho",
+    "sigma",
+    "tau",
+    "upsilon",
+    "phi",
+    "chi",
+    "psi",
+    "omega",
+]
 _GREEK_UNICODE = dict(zip(GREEK, "αβγδεζηθικλμνξοπρστυφχψω", strict=True))
 _GREEK_UNICODE.update(
     {n.capitalize(): u for n, u in zip(GREEK, "ΑΒΓΔΕΖΗΘΙΚΛΜΝΞΟΠΡΣΤΥΦΧΨΩ", strict=True)}
@@ -98,7 +120,11 @@ def latex_name(name: str) -> str:
     if dots:
         text = ("\\dot{" if dots == 1 else "\\ddot{") + text + "}"
     if subs:
-        text += "_{" + ",".join(s if s.isdigit() or len(s) == 1 else f"\\mathrm{{{s}}}" for s in subs) + "}"
+        text += (
+            "_{"
+            + ",".join(s if s.isdigit() or len(s) == 1 else f"\\mathrm{{{s}}}" for s in subs)
+            + "}"
+        )
     return text
 
 
@@ -171,9 +197,10 @@ def _ordered_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...]) -> list[sp.Exp
 def _sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bool) -> str:
     """Print a sum term by term in reading order, each acceleration after its coefficient."""
     expr = sp.sympify(expr)
-    if not expr.is_Add and not any(a in expr.free_symbols for a in leading):
-        if not (expr.as_coeff_Mul()[1].is_Add and expr.as_coeff_Mul()[0].is_Rational):
-            return str(printer(expr))
+    coefficient, rest = expr.as_coeff_Mul()
+    distributable = rest.is_Add and coefficient.is_Rational
+    if not expr.is_Add and not distributable and not any(a in expr.free_symbols for a in leading):
+        return str(printer(expr))
     minus = "-" if latex else "−"
     parts: list[str] = []
     for term in _ordered_terms(expr, leading):
@@ -241,7 +268,9 @@ def _mass_matrix_entries(d: Derivation) -> list[tuple[str, sp.Expr]]:
     for i in range(n):
         for k in range(i, n):
             if d.mass_matrix[i, k] != 0:
-                out.append((f"{i + 1}{k + 1}" if n < 10 else f"{i + 1},{k + 1}", d.mass_matrix[i, k]))
+                out.append(
+                    (f"{i + 1}{k + 1}" if n < 10 else f"{i + 1},{k + 1}", d.mass_matrix[i, k])
+                )
     return out
 
 
@@ -272,9 +301,7 @@ def render_text(d: Derivation, sections: Sequence[Section] = ()) -> str:
         ]
     else:
         lines.append("Mass-matrix form  M·q̈ = F" + ("" if not d.multipliers else " + Aᵀ·λ"))
-        lines.append(
-            "  q = (" + ", ".join(unicode_name(q.name) for q in d.state.q) + ")"
-        )
+        lines.append("  q = (" + ", ".join(unicode_name(q.name) for q in d.state.q) + ")")
         lines += [f"  M{idx} = {text_expr(e)}" for idx, e in _mass_matrix_entries(d)]
         lines += [f"  F{i + 1} = {text_expr(e)}" for i, e in enumerate(d.forcing)]
     for section in sections:
@@ -293,9 +320,7 @@ def _latex_rows(d: Derivation, sections: Sequence[Section] = ()) -> list[str]:
         rows += [f"{latex_expr(c)} &= 0" for c in d.system.constraints]
     if d.accelerations is not None:
         rows.append("\\intertext{Accelerations:}")
-        rows += [
-            f"{latex_name(qdd.name)} &= {latex_expr(a)}" for qdd, a in _acceleration_pairs(d)
-        ]
+        rows += [f"{latex_name(qdd.name)} &= {latex_expr(a)}" for qdd, a in _acceleration_pairs(d)]
     else:
         rows.append(
             "\\intertext{Mass-matrix form $M\\ddot{q} = F$, with $q = ("
@@ -324,16 +349,12 @@ def _join_rows(rows: list[str]) -> str:
     return "\n".join(out)
 
 
-def render_latex(
-    d: Derivation, standalone: bool = False, sections: Sequence[Section] = ()
-) -> str:
+def render_latex(d: Derivation, standalone: bool = False, sections: Sequence[Section] = ()) -> str:
     body = "\\begin{align*}\n" + _join_rows(_latex_rows(d, sections)) + "\n\\end{align*}\n"
     if not standalone:
         return f"% {d.system.name}: Lagrangian, equations of motion, accelerations\n" + body
     title = _latex_escape(_title(d))
-    description = (
-        f"\n{_latex_escape(d.system.description)}\n" if d.system.description else ""
-    )
+    description = f"\n{_latex_escape(d.system.description)}\n" if d.system.description else ""
     return (
         "\\documentclass{article}\n"
         "\\usepackage[utf8]{inputenc}\n"
@@ -423,7 +444,10 @@ def render_markdown(d: Derivation, sections: Sequence[Section] = ()) -> str:
     for section in sections:
         parts += [f"## {section.title}", ""]
         if section.rows:
-            parts += [_md_block([f"{_latex_side(a)} &= {_latex_side(b)}" for a, b in section.rows]), ""]
+            parts += [
+                _md_block([f"{_latex_side(a)} &= {_latex_side(b)}" for a, b in section.rows]),
+                "",
+            ]
         parts += [*section.text_notes, ""] if section.text_notes else []
     return "\n".join(parts)
 

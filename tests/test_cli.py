@@ -67,7 +67,9 @@ def test_latex_flag_equals_format_latex() -> None:
     _, b, _ = run("derive", ELASTIC, "--format", "latex")
     assert a == b
     assert "\\begin{align*}" in a
-    assert "\\ddot{l} &= g \\cos{\\left(\\theta \\right)} - \\frac{k l}{m} + l \\dot{\\theta}^{2}" in a
+    assert (
+        "\\ddot{l} &= g \\cos{\\left(\\theta \\right)} - \\frac{k l}{m} + l \\dot{\\theta}^{2}" in a
+    )
     assert "\\frac{\\partial}{\\partial t}" not in a
 
 
@@ -225,8 +227,15 @@ def test_output_is_identical_across_hash_seeds() -> None:
     outputs = set()
     for seed in ("0", "1", "12345"):
         result = subprocess.run(
-            [sys.executable, "-m", "lagrange_cli", "derive", str(ROOT / "systems" / "double_pendulum.yaml"),
-             "--format", "json"],
+            [
+                sys.executable,
+                "-m",
+                "lagrange_cli",
+                "derive",
+                str(ROOT / "systems" / "double_pendulum.yaml"),
+                "--format",
+                "json",
+            ],
             capture_output=True,
             text=True,
             env={"PYTHONHASHSEED": seed, "PATH": "/usr/bin:/bin"},

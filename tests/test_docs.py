@@ -12,7 +12,7 @@ from lagrange_cli import schema
 from lagrange_cli.model import parse_system
 
 ROOT = Path(__file__).resolve().parent.parent
-DOCS = sorted((ROOT / "docs").glob("**/*.md")) + [ROOT / "README.md"]
+DOCS = [*sorted((ROOT / "docs").glob("**/*.md")), ROOT / "README.md"]
 FILE_FORMAT = ROOT / "docs" / "system-file.md"
 
 

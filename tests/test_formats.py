@@ -1,5 +1,7 @@
-"""Every example in ``systems/`` through every format: LaTeX that compiles with pdflatex, JSON whose
-expressions ``sympy.parse_expr`` reads back to the same values, and Markdown and text that render."""
+"""Every example in ``systems/`` through every format.
+
+LaTeX compiles with pdflatex, JSON expressions read back with ``sympy.parse_expr`` to the same
+values, Markdown and text render deterministically."""
 
 from __future__ import annotations
 

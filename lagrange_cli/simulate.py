@@ -1,0 +1,304 @@
+"""Simulation: integrate a :class:`~lagrange_cli.numeric.Model` and write or plot the result.
+
+:func:`simulate` calls SciPy's ``solve_ivp`` (default DOP853, an explicit 8th-order method, at
+rtol 1e-11, atol 1e-12), samples the solution on a regular grid through the method's dense
+output and measures the energy drift (where T + U is conserved) and the constraint drift.
+:func:`write_result` writes CSV, JSON or NPZ by the file's extension (always atomically);
+:func:`plot` draws coordinates against time, phase portraits and particle paths with
+matplotlib's headless Agg backend.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import InputError, Location
+from .numeric import Model
+
+DEFAULT_METHOD = "DOP853"
+DEFAULT_RTOL = 1e-11
+DEFAULT_ATOL = 1e-12
+METHODS = ("DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
+
+
+@dataclass(frozen=True)
+class Result:
+    """A sampled trajectory and what was measured on it."""
+
+    model: Model
+    t: Any  # (N,)
+    y: Any  # (N, 2n)
+    energy: Any  # (N,)
+    steps: int
+    evaluations: int
+    method: str
+    rtol: float
+    atol: float
+    energy_drift: float | None  # max |E − E0| / scale, None where energy is not conserved
+    constraint_drift: float | None  # max |f_j(q, t)| over the trajectory, None without constraints
+    messages: tuple[str, ...] = field(default=())
+
+    @property
+    def columns(self) -> tuple[str, ...]:
+        return ("t", *self.model.names, "energy")
+
+    def table(self) -> Any:
+        """The (N, 2n + 2) array of the columns."""
+        import numpy as np
+
+        return np.column_stack([self.t, self.y, self.energy])
+
+    def summary(self) -> str:
+        """One line for stderr: samples, steps, final time, drifts."""
+        name = self.model.derivation.system.name
+        parts = [
+            f"simulated {name} to t = {self.t[-1]:g}: {len(self.t)} samples, {self.steps} steps,"
+            f" {self.evaluations} evaluations"
+            f" ({self.method}, rtol {self.rtol:g}, atol {self.atol:g})"
+        ]
+        if self.energy_drift is not None:
+            parts.append(f"relative energy drift {self.energy_drift:.2e}")
+        else:
+            parts.append("energy not conserved (dissipation, forces or explicit time dependence)")
+        if self.constraint_drift is not None:
+            parts.append(f"constraint drift {self.constraint_drift:.2e}")
+        return "; ".join(parts)
+
+
+def time_grid(t_end: float, dt: float) -> Any:
+    """0, dt, 2 dt, … up to and including ``t_end``."""
+    import numpy as np
+
+    if not (math.isfinite(t_end) and t_end > 0):
+        raise InputError(Location("--t-end"), f"the end time must be positive, not {t_end:g}")
+    if not (math.isfinite(dt) and dt > 0):
+        raise InputError(Location("--dt"), f"the output step must be positive, not {dt:g}")
+    count = t_end / dt
+    if count > 10_000_000:
+        raise InputError(Location("--dt"), f"{count:.0f} samples are too many: raise --dt")
+    steps = round(count)
+    if abs(steps - count) < 1e-9 * max(count, 1):
+        return np.linspace(0.0, t_end, steps + 1)
+    grid = np.arange(0.0, t_end, dt)
+    return np.append(grid, t_end)
+
+
+def simulate(
+    model: Model,
+    y0: list[float],
+    t_end: float = 10.0,
+    dt: float = 0.01,
+    *,
+    method: str = DEFAULT_METHOD,
+    rtol: float = DEFAULT_RTOL,
+    atol: float = DEFAULT_ATOL,
+) -> Result:
+    """Integrate ``model`` from ``y0`` at t = 0 to ``t_end``, sampled every ``dt``."""
+    import numpy as np
+    from scipy.integrate import solve_ivp
+
+    grid = time_grid(t_end, dt)
+    y0_array = np.asarray(y0, dtype=float)
+    messages: list[str] = []
+    if model.derivation.system.constraints:
+        initial = np.abs(model.constraints(grid[:1], y0_array[None, :])[:, 0])
+        worst = float(initial.max())
+        if worst > 1e-8:
+            messages.append(
+                f"the initial state violates a constraint by {worst:.3g}; the motion keeps"
+                " the violation (choose initial values that satisfy every constraint)"
+            )
+    try:
+        with np.errstate(all="ignore"):
+            solution = solve_ivp(
+                model.rhs,
+                (0.0, float(grid[-1])),
+                y0_array,
+                method=method,
+                rtol=rtol,
+                atol=atol,
+                dense_output=True,
+            )
+    except np.linalg.LinAlgError:
+        raise InputError(
+            Location(_system_file(model)),
+            "the mass matrix became singular during the simulation",
+        ) from None
+    except (ZeroDivisionError, OverflowError, ValueError) as error:
+        raise InputError(
+            Location(_system_file(model)),
+            f"the right-hand side could not be evaluated ({error}): the motion reached a"
+            " singular state",
+        ) from None
+    if solution.status != 0:
+        raise InputError(
+            Location(_system_file(model)),
+            f"the integration stopped at t = {solution.t[-1]:g}: {solution.message}",
+        )
+    y = solution.sol(grid).T
+    y[0] = y0_array
+    energy = model.energy(grid, y)
+    energy_drift = None
+    if model.conserves_energy:
+        scale = abs(float(energy[0]))
+        if scale < 1e-12:
+            scale = max(float(np.max(np.abs(energy))), 1.0)
+        energy_drift = float(np.max(np.abs(energy - energy[0]))) / scale
+    constraint_drift = None
+    if model.derivation.system.constraints:
+        constraint_drift = float(np.max(np.abs(model.constraints(grid, y))))
+    return Result(
+        model=model,
+        t=grid,
+        y=y,
+        energy=energy,
+        steps=len(solution.t) - 1,
+        evaluations=int(solution.nfev),
+        method=method,
+        rtol=rtol,
+        atol=atol,
+        energy_drift=energy_drift,
+        constraint_drift=constraint_drift,
+        messages=tuple(messages),
+    )
+
+
+def _system_file(model: Model) -> str:
+    source = model.derivation.system.source
+    return source.name if source is not None else "<string>"
+
+
+# -- output ------------------------------------------------------------------------------------
+def to_csv(result: Result) -> str:
+    """The trajectory as CSV: a header row of column names, then one row per sample."""
+    out = io.StringIO()
+    out.write(",".join(result.columns) + "\n")
+    for row in result.table().tolist():
+        out.write(",".join(repr(v) for v in row) + "\n")
+    return out.getvalue()
+
+
+def to_json(result: Result) -> str:
+    """The trajectory as JSON: columns, values by column, parameters, initial state, summary."""
+    table = result.table()
+    data = {
+        "system": result.model.derivation.system.name,
+        "columns": list(result.columns),
+        "values": {name: table[:, i].tolist() for i, name in enumerate(result.columns)},
+        "parameters": result.model.parameters,
+        "initial": dict(zip(result.model.names, result.y[0].tolist(), strict=True)),
+        "method": result.method,
+        "rtol": result.rtol,
+        "atol": result.atol,
+        "steps": result.steps,
+        "evaluations": result.evaluations,
+        "energy_drift": result.energy_drift,
+        "constraint_drift": result.constraint_drift,
+    }
+    return json.dumps(data, indent=1, allow_nan=False) + "\n"
+
+
+def write_result(result: Result, path: str | None) -> str | None:
+    """Write ``result`` to ``path`` (CSV, ``.json`` or ``.npz``); stdout CSV text if ``path``
+    is None or ``-`` (returned for the caller to print)."""
+    from .fsutil import atomic_write
+
+    if path is None or path == "-":
+        return to_csv(result)
+    suffix = Path(path).suffix.lower()
+    try:
+        if suffix == ".json":
+            atomic_write(path, to_json(result))
+        elif suffix == ".npz":
+            _write_npz(result, path)
+        else:
+            atomic_write(path, to_csv(result))
+    except OSError as error:
+        raise InputError(Location(path), f"cannot write output: {error.strerror}") from None
+    return None
+
+
+def _write_npz(result: Result, path: str) -> None:
+    import numpy as np
+
+    buffer = io.BytesIO()
+    table = result.table()
+    np.savez(buffer, **{name: table[:, i] for i, name in enumerate(result.columns)})
+    write_bytes(path, buffer.getvalue())
+
+
+def write_bytes(path: str, data: bytes) -> None:
+    """Replace the file at ``path`` by ``data`` all at once (a temporary file, then rename)."""
+    import contextlib
+    import tempfile
+
+    target = Path(path)
+    directory = target.parent if str(target.parent) else Path(".")
+    directory.mkdir(parents=True, exist_ok=True)
+    fd, temporary = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.chmod(temporary, 0o644)
+        os.replace(temporary, target)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(temporary)
+        raise
+
+
+# -- plots -------------------------------------------------------------------------------------
+def plot(result: Result, path: str | None) -> None:
+    """Coordinates against time, phase portraits and particle paths; to ``path`` or a window."""
+    import matplotlib
+
+    if path is not None:
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    model = result.model
+    n = model.n
+    system = model.derivation.system
+    positions = model.positions(result.t, result.y)
+    planar = [(b.name, p) for b, p in zip(system.bodies, positions, strict=True) if p.shape[1] >= 2]
+    panels = 3 if planar else 2
+    figure, axes = plt.subplots(1, panels, figsize=(5.2 * panels, 4.4), layout="constrained")
+    for i in range(n):
+        axes[0].plot(result.t, result.y[:, i], label=model.names[i], linewidth=1.2)
+        axes[1].plot(result.y[:, i], result.y[:, n + i], label=model.names[i], linewidth=1.0)
+    axes[0].set_xlabel(f"{system.state.time.name}")
+    axes[0].set_title("coordinates")
+    axes[0].legend(loc="best", fontsize="small")
+    axes[1].set_xlabel("q")
+    axes[1].set_ylabel("q_dot")
+    axes[1].set_title("phase portrait")
+    axes[1].legend(loc="best", fontsize="small")
+    if planar:
+        ax = axes[2]
+        ax.plot([0], [0], marker="+", color="black", markersize=10, linestyle="none")
+        for name, p in planar:
+            y_index = 2 if p.shape[1] == 3 else 1
+            ax.plot(p[:, 0], p[:, y_index], label=name, linewidth=1.0)
+            ax.plot(p[-1, 0], p[-1, y_index], marker="o", color=ax.lines[-1].get_color())
+        three = any(p.shape[1] == 3 for _, p in planar)
+        ax.set_title("paths (x, z)" if three else "paths")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.legend(loc="best", fontsize="small")
+    figure.suptitle(system.title or system.name)
+    if path is None:
+        plt.show()
+        return
+    try:
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format=Path(path).suffix.lstrip(".").lower() or "png", dpi=110)
+        write_bytes(path, buffer.getvalue())
+    except (OSError, ValueError) as error:
+        raise InputError(Location(path), f"cannot write the plot: {error}") from None
+    finally:
+        plt.close(figure)

@@ -19,6 +19,7 @@ from .errors import Collector, InputError, Location
 from .expressions import parse_expression
 from .schema import BodySpec, Spec, Text, validate
 from .symbols import State, acceleration_name, name_problem, velocity_name
+from .units import declared_units
 from .yamlsource import Source, read_source
 
 MAX_DEFINITION_OPS = 20_000  # a definition (after substitution) larger than this is refused
@@ -29,6 +30,7 @@ class Parameter:
     symbol: sp.Symbol
     value: float | None = None
     description: str = ""
+    unit: str = ""  # as written in the file ('' when none); issue 7
 
     @property
     def name(self) -> str:
@@ -67,6 +69,8 @@ class System:
     title: str = ""
     description: str = ""
     source: Source | None = field(default=None, compare=False)
+    #: name -> unit string for time, coordinates, velocities and parameters (issue 7)
+    units: dict[str, str] = field(default_factory=dict, hash=False)
 
     @property
     def coordinates(self) -> tuple[sp.Symbol, ...]:
@@ -147,6 +151,7 @@ class _Builder:
                 assumptions = {"positive": True} if p.positive else {"real": True}
                 parameters.append((p, sp.Symbol(p.name.value, **assumptions)))
         self.state = state = State.make(time_name, coordinates)
+        units = declared_units(spec, self.errors)
         self.errors.raise_if_any()  # names must be sound before expressions can be read
 
         self.scope: dict[str, sp.Expr] = dict(state.names())
@@ -218,7 +223,8 @@ class _Builder:
             name=spec.name,
             state=state,
             parameters=tuple(
-                Parameter(sym, values.get(sym.name), p.description) for p, sym in parameters
+                Parameter(sym, values.get(sym.name), p.description, units.get(sym.name, ""))
+                for p, sym in parameters
             ),
             definitions=tuple(definitions),
             particles=particles,
@@ -232,6 +238,7 @@ class _Builder:
             title=spec.title,
             description=spec.description,
             source=self.source,
+            units=units,
         )
 
     # -- expressions ---------------------------------------------------------------------------

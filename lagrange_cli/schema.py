@@ -32,10 +32,15 @@ KEYS: tuple[Key, ...] = (
     Key("name", "text", default="the file's stem", doc="short identifier of the system"),
     Key("title", "text", default="none", doc="heading for LaTeX and Markdown output"),
     Key("description", "text", default="none", doc="free text, shown in Markdown output"),
-    Key("time", "name", default="t", doc="name of the time variable"),
+    Key(
+        "time",
+        "name, or mapping {name, unit}",
+        default="t",
+        doc="name of the time variable (and its unit, docs/units.md)",
+    ),
     Key(
         "coordinates",
-        "list of names",
+        "list of names, or mapping name -> {unit, description}",
         required=True,
         doc="generalized coordinates, each a function of time",
     ),
@@ -90,6 +95,19 @@ PARAMETER_KEYS: tuple[Key, ...] = (
     Key("value", "number", default="none", doc="numerical value, for simulation"),
     Key("description", "text", default="none", doc="what the parameter is"),
     Key("positive", "boolean", default="true", doc="false makes the parameter merely real"),
+    Key("unit", "unit", default="none", doc="unit, such as kg or m/s^2 (docs/units.md)"),
+)
+
+#: Keys of ``time`` in its mapping form, ``time: {name: t, unit: s}`` (issue 7).
+TIME_KEYS: tuple[Key, ...] = (
+    Key("name", "name", required=True, doc="name of the time variable"),
+    Key("unit", "unit", default="s", doc="unit of time"),
+)
+
+#: Keys of one coordinate in the mapping form, ``l: {unit: m}`` (issue 7).
+COORDINATE_KEYS: tuple[Key, ...] = (
+    Key("unit", "unit", default="none", doc="unit of the coordinate, such as m or rad"),
+    Key("description", "text", default="none", doc="what the coordinate is"),
 )
 
 PARTICLE_KEYS: tuple[Key, ...] = (
@@ -133,6 +151,8 @@ ORIENTATION_KEYS: tuple[Key, ...] = (
 
 SUBTABLES: dict[str, tuple[Key, ...]] = {
     "parameters": PARAMETER_KEYS,
+    "time": TIME_KEYS,
+    "coordinates": COORDINATE_KEYS,
     "particles": PARTICLE_KEYS,
     "rigid_bodies": RIGID_BODY_KEYS,
 }
@@ -152,6 +172,7 @@ class ParameterSpec:
     value: Text | None = None
     description: str = ""
     positive: bool = True
+    unit: Text | None = None
 
 
 @dataclass(frozen=True)
@@ -200,6 +221,9 @@ class Spec:
     constraints: tuple[Text, ...] = ()
     initial: tuple[tuple[Text, Text], ...] = ()
     extra: dict[str, object] = field(default_factory=dict)
+    time_unit: Text | None = None  # issue 7: units
+    coordinate_units: tuple[tuple[Text, Text], ...] = ()
+    coordinate_descriptions: tuple[tuple[Text, str], ...] = ()
 
 
 def validate(source: Source, default_name: str, errors: Collector | None = None) -> Spec:
@@ -227,6 +251,7 @@ def validate(source: Source, default_name: str, errors: Collector | None = None)
         result = handler(value)
         if result is not None:
             fields[key] = result
+    fields.update(v.more)
     if own:
         errors.raise_if_any()
     name = fields.pop("name", default_name)
@@ -237,6 +262,7 @@ class _Validator:
     def __init__(self, source: Source, errors: Collector):
         self.source = source
         self.errors = errors
+        self.more: dict[str, object] = {}  # Spec fields a key sets besides its own
 
     def fail(self, node: yaml.Node, message: str) -> None:
         self.errors.error(self.source.location(node), message)
@@ -307,9 +333,55 @@ class _Validator:
         return self.text(node)
 
     def key_time(self, node: yaml.Node) -> Text | None:
+        if isinstance(node, yaml.MappingNode):
+            items = self.mapping_items(node, TIME_KEYS, "key of time")
+            if "unit" in items:
+                self.more["time_unit"] = self.scalar(items["unit"], "a unit of time, such as s")
+            if "name" not in items:
+                return None
+            return self.scalar(items["name"], "the name of the time variable")
         return self.scalar(node, "the name of the time variable")
 
+    def coordinate_mapping(self, node: yaml.MappingNode) -> tuple[Text, ...]:
+        """The mapping form ``l: {unit: m, description: ...}`` (issue 7)."""
+        names, units, descriptions = [], [], []
+        for key_node, value in node.value:
+            name = Text(key_node.value, key_node)
+            names.append(name)
+            if isinstance(value, yaml.ScalarNode) and value.tag.endswith(":null"):
+                continue
+            if not isinstance(value, yaml.MappingNode):
+                self.fail(value, f"expected a mapping {{unit, description}}, got {kind(value)}")
+                continue
+            items = self.mapping_items(value, COORDINATE_KEYS, "key of a coordinate")
+            if "unit" in items:
+                unit = self.scalar(items["unit"], "a unit, such as m or rad")
+                if unit is not None:
+                    units.append((name, unit))
+            if "description" in items:
+                descriptions.append((name, self.text(items["description"]) or ""))
+        self.more["coordinate_units"] = tuple(units)
+        self.more["coordinate_descriptions"] = tuple(descriptions)
+        return tuple(names)
+
     def key_coordinates(self, node: yaml.Node) -> tuple[Text, ...] | None:
+        if isinstance(node, yaml.MappingNode):
+            result: tuple[Text, ...] | None = self.coordinate_mapping(node)
+            if not result:
+                self.fail(node, "a system needs at least one coordinate")
+            return result
+        if isinstance(node, yaml.SequenceNode):
+            mappings = [item for item in node.value if isinstance(item, yaml.MappingNode)]
+            if mappings:
+                mixed = len(mappings) < len(node.value)
+                self.fail(
+                    mappings[0],
+                    ("'coordinates' mixes the list form ('- theta') and the mapping form"
+                     if mixed else "a list of coordinates holds plain names")
+                    + ": to give units, write every coordinate as 'name: {unit: ...}' under"
+                    " 'coordinates:', without '-'; or list plain names",
+                )  # fmt: skip
+                return None
         result = self.name_list(node, "coordinates")
         if result is not None and not result:
             self.fail(node, "a system needs at least one coordinate")
@@ -340,7 +412,8 @@ class _Validator:
                         positive = p.value.lower() in ("true", "yes", "on", "y")
                     else:
                         self.fail(p, f"expected true or false, got {kind(p)}")
-                out.append(ParameterSpec(name, number, description, positive))
+                unit = self.scalar(items["unit"], "a unit, such as kg") if "unit" in items else None
+                out.append(ParameterSpec(name, number, description, positive, unit))
             elif isinstance(value, yaml.ScalarNode) and value.tag.endswith(":null"):
                 out.append(ParameterSpec(name))
             else:

@@ -2,16 +2,25 @@
 
 ``sympify`` and ``parse_expr`` evaluate Python, so a file could run code through them. Instead we
 parse the text with :func:`ast.parse` and walk the tree against a whitelist (numbers, names,
-``+ - * / **``, ``^`` as power, calls of known functions), building SymPy objects directly. Sizes
-are bounded (length, nesting, literals, exponents) so no expression can hang the machine.
+``+ - * / **``, ``^`` as power, calls of known functions), building SymPy objects directly.
+Numbers become exact rationals (``0.5`` is 1/2). Sizes are bounded (length, nesting, literals,
+exponents, the size of the built expression, the magnitude of constants) so no expression can
+hang the machine; constants are evaluated with :func:`to_float`, never with ``evalf``, because
+``N(exp(exp(exp(100))))`` does not return.
+
+Offsets passed to ``where`` are 0-based indices into the expression text (``len(text)`` means
+"just after the end"); the caller maps them to a line and column of the file.
 """
 
 from __future__ import annotations
 
 import ast
 import difflib
+import math
 import re
-from collections.abc import Callable, Mapping
+import unicodedata
+from collections.abc import Callable, Iterable, Mapping
+from fractions import Fraction
 
 import sympy as sp
 
@@ -19,17 +28,40 @@ from .errors import InputError, Location
 from .symbols import CONSTANTS, FUNCTIONS
 
 MAX_LENGTH = 10_000  # characters of one expression
-MAX_DEPTH = 60  # nesting of brackets and operators
+MAX_DEPTH = 60  # nesting of brackets, calls and powers (a + b + c ... counts as one level)
 MAX_NODES = 5_000  # syntax-tree nodes of one expression
 MAX_DIGITS = 40  # digits of a numeric literal
-MAX_EXPONENT = 100  # |n| of a literal integer power, and of a literal's e-notation
+MAX_EXPONENT = 100  # |n| of a power with a constant exponent, and of a literal's e-notation
 MAX_SUM_POWER = 12  # (a + b + ...)**n expands to a number of terms exponential in n
-MAX_OPS = 50_000  # operations in a built expression (definitions substituted)
+MAX_NUMBER_BITS = 400  # numerator/denominator of an exact constant (about 120 digits)
+MAX_SIZE = 50_000  # tree nodes of a built expression, definitions substituted
 
-#: How a name in the text is resolved: to a SymPy expression, or by calling back for an error.
+#: How a name in the text is resolved: name -> SymPy expression.
 Scope = Mapping[str, sp.Expr]
 
 _NUMBER = re.compile(r"(\d*)\.?(\d*)(?:[eE]([+-]?\d+))?\Z")
+_LONG_DIGITS = re.compile(rf"(?<![A-Za-z0-9_.])[0-9][0-9_]{{{MAX_DIGITS},}}")
+_FORBIDDEN_CHARS = {
+    "#": "'#' cannot appear in an expression (a YAML comment needs a space before '#')",
+    "'": "quotes cannot appear inside an expression",
+    '"': "quotes cannot appear inside an expression",
+    "\\": "'\\' cannot appear in an expression",
+    "`": "'`' cannot appear in an expression",
+    "$": "'$' cannot appear in an expression (write plain names: theta, not $\\theta$)",
+    "?": "'?' cannot appear in an expression",
+}
+_LOOKALIKES = {
+    "−": "-",
+    "–": "-",
+    "×": "*",
+    "·": "*",
+    "⋅": "*",
+    "÷": "/",
+    "²": "**2",
+    "³": "**3",
+    "π": "pi",
+}
+_NOT_FINITE = (sp.zoo, sp.nan, sp.oo, sp.S.NegativeInfinity)
 
 
 class _Fail(Exception):
@@ -38,11 +70,20 @@ class _Fail(Exception):
         self.message = message
 
 
-def suggest(name: str, candidates: object) -> str:
+def suggest(name: str, candidates: Iterable[str]) -> str:
     """`` (did you mean 'x'?)`` when a close candidate exists, else an empty string."""
-    names = [str(c) for c in candidates]  # type: ignore[attr-defined]
-    close = difflib.get_close_matches(name, names, n=1, cutoff=0.7)
+    close = difflib.get_close_matches(name, [str(c) for c in candidates], n=1, cutoff=0.7)
     return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+def expression_size(expr: sp.Basic, limit: int = MAX_SIZE) -> int:
+    """Number of nodes in the tree of ``expr``, counting stops just above ``limit``."""
+    count = 0
+    for _ in sp.preorder_traversal(expr):
+        count += 1
+        if count > limit:
+            break
+    return count
 
 
 def parse_expression(
@@ -57,9 +98,9 @@ def parse_expression(
     """Build the SymPy expression that ``text`` denotes.
 
     ``scope`` maps each name the text may use to its value; ``where(offset)`` gives the file
-    location of character ``offset`` of ``text``; ``time_derivative`` implements ``diff(e, t)``;
-    ``unknown(name)`` may explain a name that is not in scope (for example, one defined later).
-    Raises :class:`InputError` at the offending character.
+    location of character ``offset`` of ``text``; ``time_derivative`` implements ``diff(e, t)``
+    (``diff`` is refused without it); ``unknown(name)`` may explain a name that is not in scope
+    (for example, one defined later). Raises :class:`InputError` at the offending character.
     """
     try:
         return _Builder(text, scope, time_derivative, time_name, unknown).build()
@@ -67,6 +108,88 @@ def parse_expression(
         raise InputError(where(fail.offset), fail.message) from None
 
 
+# -- constants as floats ------------------------------------------------------------------------
+def _sec(x: float) -> float:
+    return 1 / math.cos(x)
+
+
+def _csc(x: float) -> float:
+    return 1 / math.sin(x)
+
+
+def _cot(x: float) -> float:
+    return math.cos(x) / math.sin(x)
+
+
+def _sign(x: float) -> float:
+    return 0.0 if x == 0 else math.copysign(1.0, x)
+
+
+_FLOAT_FUNCTIONS: dict[type, Callable[..., float]] = {
+    sp.sin: math.sin,
+    sp.cos: math.cos,
+    sp.tan: math.tan,
+    sp.sec: _sec,
+    sp.csc: _csc,
+    sp.cot: _cot,
+    sp.asin: math.asin,
+    sp.acos: math.acos,
+    sp.atan: math.atan,
+    sp.atan2: math.atan2,
+    sp.sinh: math.sinh,
+    sp.cosh: math.cosh,
+    sp.tanh: math.tanh,
+    sp.exp: math.exp,
+    sp.log: math.log,
+    sp.Abs: abs,
+    sp.sign: _sign,
+}
+
+
+def to_float(expr: sp.Expr) -> float:
+    """The value of the constant ``expr`` in floating point; ``inf`` where it overflows.
+
+    Raises ``ValueError`` if the value is not a real number and ``TypeError`` for a form we do
+    not evaluate. Unlike ``evalf`` this takes time proportional to the size of ``expr``.
+    """
+    try:
+        return _float(expr)
+    except OverflowError:
+        return math.inf
+    except ZeroDivisionError:
+        raise ValueError("not finite") from None
+
+
+def _float(expr: sp.Basic) -> float:
+    if expr.is_Rational:
+        return float(Fraction(int(expr.p), int(expr.q)))
+    if expr.is_Float:
+        return float(expr)
+    if expr is sp.pi:
+        return math.pi
+    if expr is sp.E:
+        return math.e
+    if expr.is_Add:
+        return math.fsum(_float(a) for a in expr.args)
+    if expr.is_Mul:
+        product = 1.0
+        for a in expr.args:
+            product *= _float(a)
+        if math.isnan(product):
+            raise ValueError("not finite")
+        return product
+    if expr.is_Pow:
+        base, exponent = (_float(a) for a in expr.args)
+        return math.pow(base, exponent)
+    function = _FLOAT_FUNCTIONS.get(type(expr))
+    if function is not None:
+        return function(*(_float(a) for a in expr.args))
+    if expr in _NOT_FINITE or (expr.is_number and expr.is_real is False):
+        raise ValueError("not a real number")
+    raise TypeError(f"cannot evaluate {type(expr).__name__}")
+
+
+# -- the builder --------------------------------------------------------------------------------
 class _Builder:
     def __init__(
         self,
@@ -82,10 +205,8 @@ class _Builder:
         self.time_name = time_name
         self.unknown = unknown
         self.count = 0
-        # '^' is power here; Python would read it as xor with the wrong precedence, so it is
-        # rewritten to '**' before parsing, remembering how offsets move.
-        self.text, self.offsets = _rewrite_caret(text)
-        self.line_starts = [0] + [m.end() for m in re.finditer("\n", self.text)]
+        self.budget = 0  # tree size brought in by names (definitions)
+        self.sizes: dict[str, int] = {}
 
     def build(self) -> sp.Expr:
         text = self.original
@@ -93,36 +214,65 @@ class _Builder:
             raise _Fail(0, "expression is empty")
         if len(text) > MAX_LENGTH:
             raise _Fail(0, f"expression is longer than {MAX_LENGTH} characters")
+        _check_characters(text)
+        # '^' is power here; Python reads it as xor, with the wrong precedence, so it becomes
+        # '**' (self.offsets maps back). Line breaks (block scalars) become spaces, so that the
+        # whole text is one line of Python and an offset is a plain index.
+        self.text, self.offsets = _rewrite(text)
         _check_depth(self.text, self.offsets)
+        self.lead = len(self.text) - len(self.text.lstrip())
+        self.code = self.text.strip()
         try:
-            tree = ast.parse(self.text.strip(" \t\r\n"), mode="eval")
+            tree = ast.parse(self.code, mode="eval")
         except SyntaxError as error:
-            raise _Fail(self._syntax_offset(error), _syntax_message(error)) from None
+            offset, message = self._syntax(error)
+            raise _Fail(offset, message) from None
         except (RecursionError, MemoryError, ValueError):
-            raise _Fail(0, "expression is too complex to parse") from None
-        self.lead = len(self.text) - len(self.text.lstrip(" \t\r\n"))
+            raise _Fail(self.lead, "expression is too complex to parse") from None
         result = self.visit(tree.body, 0)
-        if result.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
-            raise _Fail(0, "expression divides by zero or is not finite")
-        if sp.count_ops(result) > MAX_OPS:
-            raise _Fail(0, f"expression grows beyond {MAX_OPS} operations")
+        if result.has(*_NOT_FINITE):
+            raise _Fail(self.lead, "expression divides by zero or is not finite")
+        if result.has(sp.I):
+            raise _Fail(self.lead, "expression is not real (a square root or log of a negative?)")
+        if expression_size(result) > MAX_SIZE:
+            raise _Fail(self.lead, f"expression grows beyond {MAX_SIZE} terms")
         return result
 
     # -- locations -------------------------------------------------------------------------
-    def _offset(self, node: ast.AST) -> int:
-        line = getattr(node, "lineno", 1)
-        col_bytes = getattr(node, "col_offset", 0)
-        start = self.line_starts[min(line - 1, len(self.line_starts) - 1)] + self.lead * (line == 1)
-        rest = self.text[start:]
-        col = len(rest.encode("utf-8")[:col_bytes].decode("utf-8", "ignore"))
-        return self.offsets[min(start + col, len(self.offsets) - 1)]
+    def _at(self, index: int) -> int:
+        """Offset in the original text of index ``index`` of the parsed code."""
+        return self.offsets[min(self.lead + max(index, 0), len(self.offsets) - 1)]
 
-    def _syntax_offset(self, error: SyntaxError) -> int:
-        line = (error.lineno or 1) - 1
-        col = max((error.offset or 1) - 1, 0)
-        lead = len(self.text) - len(self.text.lstrip(" \t\r\n"))
-        start = self.line_starts[min(line, len(self.line_starts) - 1)] + (lead if line == 0 else 0)
-        return self.offsets[min(start + col, len(self.offsets) - 1)]
+    def _offset(self, node: ast.AST) -> int:
+        return self._at(getattr(node, "col_offset", 0))
+
+    def _syntax(self, error: SyntaxError) -> tuple[int, str]:
+        code = self.code
+        index = (error.offset or 0) - 1
+        msg = error.msg or ""
+        if "never closed" in msg:
+            return self._at(index), f"'{code[index]}' is never closed" if index >= 0 else msg
+        if msg.startswith("unmatched"):
+            return self._at(index), f"unmatched '{code[index]}'"
+        if "leading zeros" in msg:
+            return self._at(index), "a number may not start with 0 (write 7, not 07)"
+        if "decimal literal" in msg:
+            return self._at(index), "invalid number (a product needs '*', as in 2*x)"
+        if index < 0 or index >= len(code):
+            last = len(code.rstrip()) - 1
+            tail = self.original[: self._at(last) + 1].rstrip()[-2:]
+            tail = tail if tail in ("**", "//") else tail[-1:]
+            return self._at(last), f"incomplete expression: nothing follows '{tail}'"
+        token = _token_at(code, index)
+        offset = self._at(index)
+        if token == "=":
+            return offset, (
+                "'=' is not allowed: give an expression (for a constraint a = b, write a - b)"
+            )
+        before = code[:index].rstrip()[-1:]
+        if (before.isalnum() or before in "_)") and (token[:1].isalnum() or token[:1] in "_("):
+            return offset, f"syntax error in expression at '{token}' (a missing '*'?)"
+        return offset, f"syntax error in expression at '{token}'"
 
     # -- the walk --------------------------------------------------------------------------
     def visit(self, node: ast.AST, depth: int) -> sp.Expr:
@@ -139,19 +289,33 @@ class _Builder:
 
     def visit_Constant(self, node: ast.Constant, depth: int) -> sp.Expr:
         value = node.value
+        segment = self.code[node.col_offset : node.end_col_offset]
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise _Fail(self._offset(node), f"unsupported literal {ast.unparse(node)}")
-        segment = ast.get_source_segment(self.text.strip(" \t\r\n"), node) or repr(value)
+            raise _Fail(
+                self._offset(node),
+                f"'{segment}' cannot appear in an expression (numbers, names and functions only)",
+            )
         return _number(segment.replace("_", ""), self._offset(node))
 
     def visit_Name(self, node: ast.Name, depth: int) -> sp.Expr:
         name = node.id
+        offset = self._offset(node)
         if name in self.scope:
-            return self.scope[name]
+            value = self.scope[name]
+            if not value.is_Atom:
+                if name not in self.sizes:
+                    self.sizes[name] = expression_size(value, MAX_SIZE - self.budget)
+                self.budget += self.sizes[name]
+                if self.budget > MAX_SIZE:
+                    raise _Fail(
+                        offset,
+                        f"expression grows beyond {MAX_SIZE} terms once definitions are"
+                        f" substituted (here, '{name}')",
+                    )
+            return value
         if name in CONSTANTS:
             return CONSTANTS[name]
-        offset = self._offset(node)
-        if name in FUNCTIONS:
+        if name in FUNCTIONS or name == "diff":
             raise _Fail(offset, f"'{name}' is a function: call it as {name}(...)")
         if self.unknown is not None:
             why = self.unknown(name)
@@ -161,51 +325,117 @@ class _Builder:
         raise _Fail(offset, f"undefined name '{name}'{hint}")
 
     def visit_UnaryOp(self, node: ast.UnaryOp, depth: int) -> sp.Expr:
-        operand = self.visit(node.operand, depth)
         if isinstance(node.op, ast.USub):
-            return -operand
+            return self._checked(-self.visit(node.operand, depth), node)
         if isinstance(node.op, ast.UAdd):
-            return operand
+            return self.visit(node.operand, depth)
         raise _Fail(self._offset(node), _unsupported(node))
 
     def visit_BinOp(self, node: ast.BinOp, depth: int) -> sp.Expr:
-        left = self.visit(node.left, depth)
-        right = self.visit(node.right, depth)
         op = node.op
-        if isinstance(op, ast.Add):
-            result = left + right
-        elif isinstance(op, ast.Sub):
-            result = left - right
-        elif isinstance(op, ast.Mult):
-            result = left * right
-        elif isinstance(op, ast.Div):
-            if right == 0:
-                raise _Fail(self._offset(node.right), "division by zero")
-            result = left / right
-        elif isinstance(op, ast.Pow):
-            result = self._power(node, left, right)
-        else:
-            raise _Fail(self._offset(node), _unsupported(node))
-        return result
+        if isinstance(op, ast.Add | ast.Sub):
+            return self._chain(node, depth, (ast.Add, ast.Sub))
+        if isinstance(op, ast.Mult | ast.Div):
+            return self._chain(node, depth, (ast.Mult, ast.Div))
+        if isinstance(op, ast.Pow):
+            base = self.visit(node.left, depth)
+            exponent = self.visit(node.right, depth)
+            return self._checked(self._power(node, base, exponent), node)
+        raise _Fail(self._between(node.left, node.right), _unsupported(node))
+
+    def _between(self, left: ast.expr, right: ast.expr) -> int:
+        """Offset of the operator between ``left`` and ``right`` (past closing brackets)."""
+        start = left.end_col_offset or left.col_offset
+        gap = self.code[start : right.col_offset]
+        skipped = len(gap) - len(gap.lstrip(" \t)"))
+        return self._at(start + skipped)
+
+    def _chain(self, node: ast.BinOp, depth: int, ops: tuple[type, type]) -> sp.Expr:
+        """``a + b - c + ...`` (or ``a * b / c ...``) as one level, so long sums nest flat."""
+        spine: list[tuple[ast.operator, ast.expr]] = []
+        head: ast.expr = node
+        while isinstance(head, ast.BinOp) and isinstance(head.op, ops):
+            spine.append((head.op, head.right))
+            head = head.left
+        first = self.visit(head, depth)
+        if ops[0] is ast.Add:
+            terms = [first]
+            for op, right in reversed(spine):
+                value = self.visit(right, depth)
+                terms.append(value if isinstance(op, ast.Add) else -value)
+            return self._checked(sp.Add(*terms), node)
+        result = first
+        for op, right in reversed(spine):
+            value = self.visit(right, depth)
+            if isinstance(op, ast.Div):
+                if value == 0:
+                    raise _Fail(self._offset(right), "division by zero")
+                result = result / value
+            else:
+                result = result * value
+            self._check_sum_powers(result, right)
+        return self._checked(result, node)
 
     def _power(self, node: ast.BinOp, base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
-        if exponent.is_Number:
-            if abs(exponent) > MAX_EXPONENT:
+        at = self._offset(node.right)
+        if exponent.is_number:
+            size = _magnitude(exponent)
+            if exponent.is_Integer and base.is_Add and size > MAX_SUM_POWER:
                 raise _Fail(
-                    self._offset(node.right), f"exponent is larger than {MAX_EXPONENT}"
+                    at, f"a sum may be raised to an integer power of at most {MAX_SUM_POWER}"
                 )
-            if exponent.is_Integer and abs(exponent) > MAX_SUM_POWER and base.is_Add:
-                raise _Fail(
-                    self._offset(node.right),
-                    f"a sum may be raised to an integer power of at most {MAX_SUM_POWER}",
-                )
+            if size > MAX_EXPONENT:
+                raise _Fail(at, f"exponent is larger than {MAX_EXPONENT}")
             if base == 0 and exponent.is_negative:
                 raise _Fail(self._offset(node), "division by zero (zero to a negative power)")
-        if base.is_Number and exponent.is_Number and abs(base) > 1 and abs(exponent) > 1:
-            digits = float(abs(exponent)) * len(str(abs(sp.Integer(int(abs(base))))))
-            if digits > 2 * MAX_DIGITS:
+            if base.is_Rational and base != 0 and size > 1:
+                bits = max(int(base.p).bit_length(), int(base.q).bit_length())
+                if bits * size > MAX_NUMBER_BITS:
+                    raise _Fail(self._offset(node), "number is too large")
+        result = sp.Pow(base, exponent)
+        self._check_sum_powers(result, node.right)
+        return result
+
+    def _check_sum_powers(self, result: sp.Expr, node: ast.AST) -> None:
+        """Refuse powers that grew by combination, like (a+b)**12 * (a+b)**12 → (a+b)**24."""
+        factors = result.args if result.is_Mul else (result,)
+        for f in factors:
+            if f.is_Pow and f.exp.is_Number:
+                size = _magnitude(f.exp)
+                if f.base.is_Add and f.exp.is_Integer and size > MAX_SUM_POWER:
+                    raise _Fail(
+                        self._offset(node),
+                        f"a sum may be raised to an integer power of at most {MAX_SUM_POWER}"
+                        " (powers of the same sum are combined)",
+                    )
+                if size > MAX_EXPONENT:
+                    raise _Fail(
+                        self._offset(node),
+                        f"exponent is larger than {MAX_EXPONENT} (powers are combined)",
+                    )
+
+    def _checked(self, result: sp.Expr, node: ast.AST) -> sp.Expr:
+        """Refuse an infinite, complex or oversized constant where it is made."""
+        if result.is_Rational:
+            bits = max(int(result.p).bit_length(), int(result.q).bit_length())
+            if bits > MAX_NUMBER_BITS:
                 raise _Fail(self._offset(node), "number is too large")
-        return sp.Pow(base, exponent)
+            return result
+        if result.is_Mul and result.args[0].is_Rational:
+            self._checked(result.args[0], node)
+        if not result.is_number:
+            return result
+        if result in _NOT_FINITE:
+            raise _Fail(self._offset(node), "division by zero (the value is not finite)")
+        try:
+            value = to_float(result)
+        except ValueError:
+            raise _Fail(self._offset(node), "the value is not a real number") from None
+        except TypeError:
+            return result
+        if math.isinf(value):
+            raise _Fail(self._offset(node), "number is too large (beyond floating point range)")
+        return result
 
     def visit_Call(self, node: ast.Call, depth: int) -> sp.Expr:
         func = node.func
@@ -220,9 +450,11 @@ class _Builder:
         if name == "diff":
             return self._diff(node, depth)
         if name not in FUNCTIONS:
-            if name in self.scope:
-                raise _Fail(offset, f"'{name}' is not a function")
+            if name in self.scope or name in CONSTANTS:
+                raise _Fail(offset, f"'{name}' is not a function (a product needs '*')")
             hint = suggest(name, [*FUNCTIONS, "diff"])
+            if not hint:
+                hint = f" (the functions are {', '.join(FUNCTIONS)} and diff)"
             raise _Fail(offset, f"unsupported function '{name}'{hint}")
         function, arity = FUNCTIONS[name]
         if len(node.args) != arity:
@@ -234,17 +466,20 @@ class _Builder:
         if name == "atan2" and args[0] == 0 and args[1] == 0:
             raise _Fail(offset, "atan2(0, 0) is undefined")
         result: sp.Expr = function(*args)  # type: ignore[operator]
-        return result
+        if result.has(*_NOT_FINITE):
+            raise _Fail(offset, f"{name}() is not finite here (a division by zero)")
+        return self._checked(result, node)
 
     def _diff(self, node: ast.Call, depth: int) -> sp.Expr:
         offset = self._offset(node)
         args = node.args
+        t = self.time_name
         if len(args) not in (2, 3):
-            raise _Fail(offset, "diff() takes an expression and the time: diff(expr, t)")
-        if not (isinstance(args[1], ast.Name) and args[1].id == self.time_name):
+            raise _Fail(offset, f"diff() takes an expression and the time: diff(expr, {t})")
+        if not (isinstance(args[1], ast.Name) and args[1].id == t):
             raise _Fail(
                 self._offset(args[1]),
-                f"diff() differentiates with respect to time only: diff(expr, {self.time_name})",
+                f"diff() differentiates with respect to time only: diff(expr, {t})",
             )
         order = 1
         if len(args) == 3:
@@ -255,32 +490,70 @@ class _Builder:
             if order not in (1, 2):
                 raise _Fail(self._offset(third), "the order of diff() must be 1 or 2")
         if self.time_derivative is None:
-            raise _Fail(offset, "diff() is not allowed here")
+            raise _Fail(offset, "diff() is not allowed here (a number is expected)")
         result = self.visit(args[0], depth)
         for _ in range(order):
             result = self.time_derivative(result)
+        if expression_size(result) > MAX_SIZE:
+            raise _Fail(offset, f"diff() grows beyond {MAX_SIZE} terms")
         return result
 
     def visit_Compare(self, node: ast.Compare, depth: int) -> sp.Expr:
         raise _Fail(
-            self._offset(node),
+            self._between(node.left, node.comparators[0]),
             "comparisons are not expressions: write 'f' for the constraint f = 0",
         )
+
+    def visit_Tuple(self, node: ast.Tuple, depth: int) -> sp.Expr:
+        raise _Fail(
+            self._offset(node),
+            "',' separates nothing here: give one expression (a list is written [a, b] in YAML)",
+        )
+
+
+def _magnitude(number: sp.Expr) -> float:
+    try:
+        return abs(to_float(number))
+    except (ValueError, TypeError):
+        return math.inf
 
 
 def _number(text: str, offset: int) -> sp.Expr:
     match = _NUMBER.match(text)
     if not match or not (match.group(1) or match.group(2)):
-        raise _Fail(offset, f"unsupported number '{text}'")
+        raise _Fail(offset, f"unsupported number '{text}' (write decimal numbers, like 0.5 or 1e3)")
     digits = len(match.group(1)) + len(match.group(2))
     if digits > MAX_DIGITS:
         raise _Fail(offset, f"number has more than {MAX_DIGITS} digits")
     if match.group(3) is not None and abs(int(match.group(3))) > MAX_EXPONENT:
         raise _Fail(offset, f"number's exponent is larger than {MAX_EXPONENT}")
-    return sp.Rational(text)  # exact: 0.5 is 1/2, so output shows 1/2, not 0.5
+    value = Fraction(text)  # exact: 0.5 is 1/2, so output shows 1/2, not 0.5
+    return sp.Rational(value.numerator, value.denominator)
 
 
-def _rewrite_caret(text: str) -> tuple[str, list[int]]:
+def _check_characters(text: str) -> None:
+    for i, char in enumerate(text):
+        if char in _FORBIDDEN_CHARS:
+            raise _Fail(i, _FORBIDDEN_CHARS[char])
+        if " " <= char <= "~" or char in "\t\n\r":
+            continue
+        hint = ""
+        if char in _LOOKALIKES:
+            hint = f": write '{_LOOKALIKES[char]}'"
+        else:
+            words = unicodedata.name(char, "").split()
+            if words[:1] == ["GREEK"] and len(words) == 4 and words[2] == "LETTER":
+                letter = words[3].lower() if words[1] == "SMALL" else words[3].title()
+                hint = f": names are ASCII, write '{letter}'"
+        code = f"U+{ord(char):04X}"
+        shown = f"'{char}' ({code})" if char.isprintable() else code
+        raise _Fail(i, f"character {shown} cannot appear in an expression{hint}")
+    long = _LONG_DIGITS.search(text)
+    if long:
+        raise _Fail(long.start(), f"number has more than {MAX_DIGITS} digits")
+
+
+def _rewrite(text: str) -> tuple[str, list[int]]:
     out: list[str] = []
     offsets: list[int] = []
     for i, char in enumerate(text):
@@ -288,7 +561,7 @@ def _rewrite_caret(text: str) -> tuple[str, list[int]]:
             out.append("**")
             offsets.extend((i, i))
         else:
-            out.append(char)
+            out.append(" " if char in "\n\r" else char)
             offsets.append(i)
     offsets.append(len(text))
     return "".join(out), offsets
@@ -305,11 +578,9 @@ def _check_depth(text: str, offsets: list[int]) -> None:
             depth -= 1
 
 
-def _syntax_message(error: SyntaxError) -> str:
-    msg = (error.msg or "invalid syntax").removeprefix("invalid syntax. ")
-    if msg.startswith("invalid syntax"):
-        return "syntax error in expression"
-    return f"syntax error in expression: {msg}"
+def _token_at(code: str, index: int) -> str:
+    match = re.compile(r"[A-Za-z0-9_.]+|\*\*|//|[=!<>]=|\S").match(code, index)
+    return match.group(0) if match else code[index : index + 1]
 
 
 _DESCRIPTIONS = {
@@ -319,14 +590,17 @@ _DESCRIPTIONS = {
     "BoolOp": "'and'/'or'",
     "IfExp": "'if ... else'",
     "List": "lists",
-    "Tuple": "tuples",
     "Dict": "dicts",
     "Set": "sets",
     "ListComp": "comprehensions",
+    "SetComp": "comprehensions",
+    "DictComp": "comprehensions",
     "GeneratorExp": "comprehensions",
     "JoinedStr": "strings",
     "NamedExpr": "':='",
     "Await": "await",
+    "Yield": "yield",
+    "YieldFrom": "yield",
     "Starred": "'*'",
     "Slice": "slices",
 }
@@ -334,7 +608,8 @@ _DESCRIPTIONS = {
 
 def _unsupported(node: ast.AST) -> str:
     if isinstance(node, ast.UnaryOp):
-        return f"unsupported operator '{ast.unparse(node)[:1]}'"
+        symbol = {ast.Not: "not", ast.Invert: "~"}.get(type(node.op), "?")
+        return f"unsupported operator '{symbol}' (use + - * / ** or ^)"
     if isinstance(node, ast.BinOp):
         symbol = {
             ast.FloorDiv: "//",

@@ -1,0 +1,207 @@
+"""Conserved quantities read off the Lagrangian: cyclic momenta and the energy function.
+
+- A coordinate q is *cyclic* when ∂L/∂q = 0, no generalized force or dissipation acts on it and
+  no constraint involves it; then its Euler–Lagrange equation is d/dt ∂L/∂q̇ = 0, so the
+  momentum p_q = ∂L/∂q̇ is conserved (Goldstein §2.6).
+- The *energy function* h = Σ q̇_i ∂L/∂q̇_i − L obeys dh/dt = −∂L/∂t + Σ q̇_i (Q_i − ∂R/∂q̇_i)
+  + Σ_j λ_j ∂f_j/∂t (Goldstein §2.7), so it is conserved when L has no explicit time
+  dependence, nothing dissipates or drives the system and the constraints are fixed in time.
+  h = T + U exactly when T is a homogeneous quadratic form in the velocities and U does not
+  depend on them — not, for example, on a hoop spinning at a fixed rate, where h = T₂ − T₀ + U.
+
+All checks are structural or on small expressions (within :data:`TIDY_BUDGET`), so this runs on
+every derivation at negligible cost.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import sympy as sp
+
+from .mechanics import Derivation
+from .simplification import ops, tidy
+
+#: Expressions larger than this are not simplified here (shown as they are, or not decided).
+TIDY_BUDGET = 3_000
+
+
+@dataclass(frozen=True)
+class Conserved:
+    """One conserved quantity: its name (``p_phi`` or ``h``), expression and why it is conserved."""
+
+    name: str
+    expression: sp.Expr
+    reason: str
+    kind: str  # "momentum" or "energy"
+    equals_total_energy: bool | None = None  # for the energy: whether h = T + U
+
+
+@dataclass(frozen=True)
+class Report:
+    """The conserved quantities of a derivation, and why others are not."""
+
+    quantities: tuple[Conserved, ...]
+    remarks: tuple[str, ...] = ()
+
+
+def _is_zero(expr: sp.Expr) -> bool | None:
+    """Whether ``expr`` vanishes identically: True, False, or None when too large to tell."""
+    expr = sp.sympify(expr)
+    if expr == 0:
+        return True
+    if ops(expr) > TIDY_BUDGET:
+        return None
+    return bool(tidy(expr) == 0)
+
+
+def _small_tidy(expr: sp.Expr) -> sp.Expr:
+    return tidy(expr) if ops(expr) <= TIDY_BUDGET else expr
+
+
+def conserved_quantities(d: Derivation) -> Report:
+    """The cyclic momenta and, when conserved, the energy function of the derivation ``d``."""
+    s = d.state
+    system = d.system
+    L = d.lagrangian
+    found: list[Conserved] = []
+    remarks: list[str] = []
+    for i, (q, v) in enumerate(zip(s.q, s.qd, strict=True)):
+        if q in L.free_symbols and _is_zero(sp.diff(L, q)) is not True:
+            continue
+        blockers = []
+        if system.forces[i] != 0:
+            blockers.append("a generalized force acts on it")
+        if system.dissipation != 0 and sp.diff(system.dissipation, v) != 0:
+            blockers.append("it is damped")
+        if any(q in f.free_symbols for f in system.constraints):
+            blockers.append("a constraint involves it")
+        if blockers:
+            remarks.append(
+                f"p_{q.name} is not conserved: {q.name} is cyclic, but {' and '.join(blockers)}"
+            )
+            continue
+        found.append(
+            Conserved(
+                f"p_{q.name}",
+                _small_tidy(sp.diff(L, v)),
+                f"{q.name} is cyclic: L does not depend on {q.name} and no force acts on it",
+                "momentum",
+            )
+        )
+    energy, why_not = _energy(d)
+    if energy is not None:
+        found.append(energy)
+    else:
+        remarks.append(f"h is not conserved: {why_not}")
+    return Report(tuple(found), tuple(remarks))
+
+
+def _energy(d: Derivation) -> tuple[Conserved | None, str]:
+    s = d.state
+    system = d.system
+    L = d.lagrangian
+    reasons = []
+    if s.time in L.free_symbols:
+        zero = _is_zero(sp.diff(L, s.time))
+        if zero is not True:
+            reasons.append(
+                "L depends explicitly on time" if zero is False else "L may depend on time"
+            )
+    if system.dissipation != 0:
+        reasons.append("the system is damped (R ≠ 0)")
+    forced = [q.name for q, f in zip(s.q, system.forces, strict=True) if f != 0]
+    if forced:
+        reasons.append("a generalized force acts on " + ", ".join(forced))
+    if any(s.time in f.free_symbols for f in system.constraints):
+        reasons.append("a constraint moves with time")
+    if reasons:
+        return None, "; ".join(reasons)
+    cause = "L does not depend on time, and no dissipation, force or moving constraint acts"
+    total = _is_total_energy(d)
+    if total is True:
+        expression = d.kinetic + d.potential
+        return Conserved(
+            "h", expression, cause + "; h = T + U, the total energy", "energy", True
+        ), ""
+    h = sum((v * sp.diff(L, v) for v in s.qd), sp.S.Zero) - L
+    if total is False:
+        note = "; h ≠ T + U, because T is not a quadratic form in the velocities alone"
+        if any(sp.diff(d.potential, v) != 0 for v in s.qd):
+            note = "; h ≠ T + U, because the potential depends on the velocities"
+    else:
+        note = "; whether h = T + U was not decided (large expressions)"
+    return Conserved("h", _small_tidy(h), cause + note, "energy", total), ""
+
+
+def _is_total_energy(d: Derivation) -> bool | None:
+    """Whether h = T + U: T homogeneous quadratic in the velocities and U free of them."""
+    s = d.state
+    velocities = set(s.qd)
+    if d.potential.free_symbols & velocities:
+        return False
+    T = d.kinetic
+    try:
+        degree = sp.Poly(T, *s.qd).total_degree() if ops(T) <= 4 * TIDY_BUDGET else None
+    except sp.PolynomialError:
+        return False
+    if degree is not None and degree > 2:
+        return False
+    at_rest = {v: 0 for v in s.qd}
+    checks = [T.xreplace(at_rest), *(sp.diff(T, v).xreplace(at_rest) for v in s.qd)]
+    results = [_is_zero(c) for c in checks]
+    if any(r is False for r in results):
+        return False
+    if degree is None or any(r is None for r in results):
+        return None
+    return True
+
+
+# -- presentation -------------------------------------------------------------------------------
+def section(report: Report, d: Derivation, fmt: str) -> Any:
+    """The conserved quantities as a :class:`render.Section` for output format ``fmt``."""
+    from .hamiltonian import show, show_name, style_of
+    from .render import Section, json_expr, unicode_name
+
+    style = style_of(fmt)
+    rows = []
+    notes = []
+    for c in report.quantities:
+        rows.append((show_name(c.name, style), show(c.expression, style)))
+        label = "h" if c.name == "h" else "p_" + unicode_name(c.name[2:])
+        notes.append(f"{label}: {_pretty(c.reason, d)}")
+    if not report.quantities:
+        notes.append("None found.")
+    notes += [_pretty(r, d) + "." for r in report.remarks]
+    json = {
+        "conserved": [
+            {
+                "name": c.name,
+                "expression": json_expr(c.expression),
+                "reason": c.reason,
+                "kind": c.kind,
+                **({"equals_total_energy": c.equals_total_energy} if c.kind == "energy" else {}),
+            }
+            for c in report.quantities
+        ]
+    }
+    return Section("Conserved quantities", rows=tuple(rows), text_notes=tuple(notes), json=json)
+
+
+def _pretty(text: str, d: Derivation) -> str:
+    """A reason with coordinate names as letters (θ for theta), for text and Markdown."""
+    import re
+
+    from .render import unicode_name
+
+    names = {q.name for q in d.state.q}
+
+    def letters(word: str) -> str:
+        if word in names:
+            return unicode_name(word)
+        if word.startswith("p_") and word[2:] in names:
+            return "p_" + unicode_name(word[2:])
+        return word
+
+    return re.sub(r"\b[A-Za-z][A-Za-z0-9_]*\b", lambda m: letters(m.group(0)), text)

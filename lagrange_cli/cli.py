@@ -138,9 +138,20 @@ def main(traceback: bool) -> None:
     default=None,
     help="Write to PATH (atomically) instead of stdout.",
 )
+@click.option(
+    "--strict-units",
+    is_flag=True,
+    help="A coordinate or parameter without a unit is an error, not a warning (docs/units.md).",
+)
 @report_errors
 def derive(
-    file: str, fmt: str | None, as_latex: bool, standalone: bool, solve: str, output: str | None
+    file: str,
+    fmt: str | None,
+    as_latex: bool,
+    standalone: bool,
+    solve: str,
+    output: str | None,
+    strict_units: bool = False,
 ) -> None:
     """Derive the Lagrangian, Euler–Lagrange equations and accelerations of FILE.
 
@@ -161,6 +172,10 @@ def derive(
     from .render import render
 
     system = load_system(file)
+    from .units import enforce_units  # the dimensional check (issue 7), when units are declared
+
+    for diagnostic in enforce_units(system, strict_units):
+        click.echo(str(diagnostic), err=True)
     derivation = derive_system(system, solve=solve)
     where = "<stdin>" if file == "-" else file
     for note in derivation.notes:

@@ -155,6 +155,7 @@ SUBTABLES: dict[str, tuple[Key, ...]] = {
     "coordinates": COORDINATE_KEYS,
     "particles": PARTICLE_KEYS,
     "rigid_bodies": RIGID_BODY_KEYS,
+    "orientation": ORIENTATION_KEYS,  # of a 3-D rigid body
 }
 
 

@@ -12,30 +12,42 @@ M and forcing F of  M(q, t) q̈ = F(q, q̇, t) + Aᵀλ  directly, never calling
   is a "component" c with weight w and kinetic energy ½ w ċ². With the Jacobian J = ∂c/∂q and
   the acceleration at zero q̈, a⁰ = d/dt(J q̇ + ∂c/∂t)|q̈=0, its contribution is
   M += w Jᵀ J and F −= w Jᵀ a⁰ — the equations of motion projected, no second derivatives of T;
-- any other part of L (an extra ``kinetic``, the potential, a component whose weight varies)
-  goes through the general rule with p = ∂L/∂q̇:  M += ∂p/∂q̇,
-  F += ∂L/∂q − (∂p/∂q) q̇ − ∂p/∂t;
+- any other part of L (an extra ``kinetic``, the potential, a component whose weight varies,
+  the rotational energy of 3-D bodies) goes through the general rule with p = ∂L/∂q̇:
+  M += ∂p/∂q̇,  F += ∂L/∂q − (∂p/∂q) q̇ − ∂p/∂t;
 - F −= ∂R/∂q̇ and F += Q;
 - constraints: A = ∂f/∂q, and f̈ = A q̈ + b = 0 gives the rows that eliminate λ.
 
-Accelerations solve [[M, −Aᵀ], [A, 0]] [q̈; λ] = [F; −b] by Cramer's rule over a simplified
-determinant, so that the common denominator is simplified once.
+All of this algebra runs in the trigonometric-polynomial ring of :mod:`lagrange_cli.trigpoly`
+(exact, canonical, products of sines and cosines as sums), not on SymPy trees: SymPy only reads
+the system and prints the result. Accelerations solve [[M, −Aᵀ], [A, 0]] [q̈; λ] = [F; −b] by
+Cramer's rule: the determinant and the numerators are expanded in the ring (cofactors, each minor
+computed once), common monomials are cancelled, and the common denominator is laid out once.
+Explicit accelerations of a chain grow about 8x per link, so past :data:`SOLVE_BUDGET`
+``solve="auto"`` keeps the mass-matrix form.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from . import rigid3d
 from .model import System
-from .simplification import normalize_equation, ops, tidy, tidy_ratio
+from .simplification import Budget, equation, quotient, readable
 from .symbols import State, multiplier
+from .trigpoly import Poly, Ring, add_into, constant, mul, scale
 
-#: Above this total size of M and F, ``solve="auto"`` keeps the mass-matrix form.
-SOLVE_BUDGET = 2_500
+#: Above this many terms in M and F together, ``solve="auto"`` keeps the mass-matrix form.
+#: The planar 3-link chain has 37 terms, the 4-link chain 64: explicit accelerations are shown
+#: up to about three links' worth of coupling.
+SOLVE_BUDGET = 50
+#: A determinant or numerator with more terms than this is not laid out (``solve="always"``).
+EXPANSION_BUDGET = 40_000
 
 
 @dataclass(frozen=True)
@@ -46,6 +58,7 @@ class Derivation:
     common positive factors); ``mass_matrix * q̈ = forcing + constraint_jacobianᵀ λ`` holds
     exactly; ``accelerations`` maps each coordinate to q̈ (multipliers eliminated), or is None
     where M is singular or the explicit form was not asked for (see ``solve_status``).
+    ``timings`` lists seconds per phase (for ``bench/``; not part of the result's value).
     """
 
     system: System
@@ -61,6 +74,7 @@ class Derivation:
     accelerations: dict[sp.Symbol, sp.Expr] | None = None
     solve_status: str = "solved"  # "solved", "singular", "skipped" or "not requested"
     notes: tuple[str, ...] = ()
+    timings: tuple[tuple[str, float], ...] = field(default=(), compare=False, repr=False)
 
     @property
     def state(self) -> State:
@@ -96,94 +110,165 @@ def _components(system: System) -> list[tuple[sp.Expr, sp.Expr]]:
     return out
 
 
-def equations_of_motion(
-    system: System,
-) -> tuple[sp.Matrix, sp.Matrix, sp.Expr]:
-    """M and F of M q̈ = F (constraint forces excluded), unsimplified, and the general part of L."""
+def make_ring(system: System) -> Ring:
+    """The polynomial ring of ``system``: its state symbols are the variables."""
+    s = system.state
+    lambdas = [multiplier(j + 1) for j in range(len(system.constraints))]
+    return Ring(state=[s.time, *s.q, *s.qd, *s.qdd, *lambdas], angles=s.q)
+
+
+def _dt(ring: Ring, s: State, p: Poly) -> Poly:
+    """Total time derivative by the chain rule (q̈ terms included)."""
+    out = ring.diff(p, s.time)
+    for q, qd, qdd in zip(s.q, s.qd, s.qdd, strict=True):
+        add_into(out, mul(ring.diff(p, q), ring.symbol(qd)))
+        add_into(out, mul(ring.diff(p, qd), ring.symbol(qdd)))
+    return out
+
+
+def _at_rest(ring: Ring, s: State, velocity: Poly) -> Poly:
+    """d/dt of ``velocity`` (a function of q, q̇, t) with every q̈ set to zero."""
+    out = ring.diff(velocity, s.time)
+    for q, qd in zip(s.q, s.qd, strict=True):
+        add_into(out, mul(ring.diff(velocity, q), ring.symbol(qd)))
+    return out
+
+
+def mass_matrix_and_forcing(ring: Ring, system: System) -> tuple[list[list[Poly]], list[Poly]]:
+    """M and F of M q̈ = F (constraint forces excluded), as polynomials of ``ring``."""
     s = system.state
     n = s.n
-    M = sp.zeros(n, n)
-    F = sp.zeros(n, 1)
-    general = system.kinetic - system.potential
-    general += rigid3d.rotational_energy(system)  # 3-D bodies: ½ ωᵀ I ω, by the general rule
+    M: list[list[Poly]] = [[{} for _ in range(n)] for _ in range(n)]
+    F: list[Poly] = [{} for _ in range(n)]
+    general = ring.poly(system.kinetic - system.potential + rigid3d.rotational_energy(system))
     moving = set(s.q) | set(s.qd) | {s.time}
     for weight, c in _components(system):
+        cp = ring.poly(c)
         if weight.free_symbols & moving:
-            general += weight * s.dt(c) ** 2 / 2
+            rate = _dt(ring, s, cp)
+            add_into(general, mul(ring.poly(weight / 2), mul(rate, rate)))
             continue
-        J = [sp.diff(c, q) for q in s.q]
-        velocity = sum((j * qd for j, qd in zip(J, s.qd, strict=True)), sp.diff(c, s.time))
-        a0 = _at_rest_acceleration(s, velocity)
+        w = ring.poly(weight)
+        J = [ring.diff(cp, q) for q in s.q]
+        velocity = ring.diff(cp, s.time)
+        for j, qd in zip(J, s.qd, strict=True):
+            if j:
+                add_into(velocity, mul(j, ring.symbol(qd)))
+        wa0 = mul(w, _at_rest(ring, s, velocity))
         for i in range(n):
-            if J[i] == 0:
+            if not J[i]:
                 continue
-            F[i] -= weight * J[i] * a0
+            if wa0:
+                add_into(F[i], mul(J[i], wa0), -1)
+            wj = mul(w, J[i])
             for k in range(i, n):
-                if J[k] != 0:
-                    M[i, k] += weight * J[i] * J[k]
+                if J[k]:
+                    add_into(M[i][k], mul(wj, J[k]))
+    if general:
+        p = [ring.diff(general, qd) for qd in s.qd]
+        for i in range(n):
+            add_into(F[i], ring.diff(general, s.q[i]))
+            add_into(F[i], ring.diff(p[i], s.time), -1)
+            for k in range(n):
+                if i <= k:
+                    add_into(M[i][k], ring.diff(p[i], s.qd[k]))
+                add_into(F[i], mul(ring.diff(p[i], s.q[k]), ring.symbol(s.qd[k])), -1)
+    if system.dissipation != 0:
+        R = ring.poly(system.dissipation)
+        for i in range(n):
+            add_into(F[i], ring.diff(R, s.qd[i]), -1)
+    for i in range(n):
+        add_into(F[i], ring.poly(system.forces[i]))
     for i in range(n):
         for k in range(i):
-            M[i, k] = M[k, i]
-    if general != 0:
-        p = [sp.diff(general, qd) for qd in s.qd]
-        for i in range(n):
-            F[i] += sp.diff(general, s.q[i]) - sp.diff(p[i], s.time)
-            for k in range(n):
-                M[i, k] += sp.diff(p[i], s.qd[k])
-                F[i] -= sp.diff(p[i], s.q[k]) * s.qd[k]
-    if system.dissipation != 0:
-        for i in range(n):
-            F[i] -= sp.diff(system.dissipation, s.qd[i])
-    for i in range(n):
-        F[i] += system.forces[i]
-    return M, F, general
+            M[i][k] = M[k][i]
+    return M, F
 
 
-def _at_rest_acceleration(s: State, velocity: sp.Expr) -> sp.Expr:
-    """d/dt of ``velocity`` (a function of q, q̇, t) with every q̈ set to zero."""
-    free = velocity.free_symbols
-    result: sp.Expr = sp.diff(velocity, s.time) if s.time in free else sp.S.Zero
-    for q, qd in zip(s.q, s.qd, strict=True):
-        if q in free:
-            result += sp.diff(velocity, q) * qd
-    return result
+def equations_of_motion(system: System) -> tuple[sp.Matrix, sp.Matrix]:
+    """M and F of M q̈ = F (constraint forces excluded) as SymPy matrices, laid out."""
+    ring = make_ring(system)
+    M, F = mass_matrix_and_forcing(ring, system)
+    n = system.state.n
+    return (
+        sp.Matrix(n, n, lambda i, k: readable(ring, M[i][k])),
+        sp.Matrix(n, 1, lambda i, _: readable(ring, F[i])),
+    )
+
+
+class _Timer:
+    def __init__(self) -> None:
+        self.phases: list[tuple[str, float]] = []
+
+    @contextmanager
+    def __call__(self, name: str) -> Iterator[None]:
+        start = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.phases.append((name, time.perf_counter() - start))
 
 
 def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Derivation:
     """Derive the equations of motion of ``system``.
 
     ``solve``: "always" computes explicit accelerations, "never" keeps the mass-matrix form,
-    "auto" solves unless M and F together exceed :data:`SOLVE_BUDGET` operations.
+    "auto" solves unless M and F together exceed :data:`SOLVE_BUDGET` terms.
     """
     if solve not in ("always", "auto", "never"):
         raise ValueError(f"solve must be 'always', 'auto' or 'never', not {solve!r}")
+    timer = _Timer()
     s = system.state
     n = s.n
     notes: list[str] = []
-    clean = tidy if simplify else (lambda e: e)
-    T = kinetic_energy(system)
-    U = system.potential
-    M, F, _ = equations_of_motion(system)
-    M = M.applyfunc(clean)
-    F = F.applyfunc(clean)
+    budget = Budget()
+    ring = make_ring(system)
 
-    lambdas = tuple(multiplier(j + 1) for j in range(len(system.constraints)))
-    A = sp.zeros(len(lambdas), n)
-    b = sp.zeros(len(lambdas), 1)
-    for j, f in enumerate(system.constraints):
-        for i, q in enumerate(s.q):
-            A[j, i] = clean(sp.diff(f, q))
-        rate = sum((A[j, i] * s.qd[i] for i in range(n)), sp.diff(f, s.time))
-        b[j] = clean(_at_rest_acceleration(s, rate))
+    def show(p: Poly) -> sp.Expr:
+        return readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
 
-    equations = []
-    for i in range(n):
-        r = sum((M[i, k] * s.qdd[k] for k in range(n)), -F[i])
-        r -= sum((lambdas[j] * A[j, i] for j in range(len(lambdas))), sp.S.Zero)
-        order = [s.qdd[i], *[a for a in s.qdd if a != s.qdd[i]]]
-        equations.append(normalize_equation(r, order) if simplify else r)
+    with timer("energies"):
+        T = kinetic_energy(system)
+        Tp = ring.poly(T)
+        Up = ring.poly(system.potential)
+        Lp = add_into_copy(Tp, Up, -1)
 
-    size = sum(ops(e) for e in M) + sum(ops(e) for e in F)
+    with timer("form"):
+        M, F = mass_matrix_and_forcing(ring, system)
+        lambdas = tuple(multiplier(j + 1) for j in range(len(system.constraints)))
+        A: list[list[Poly]] = []
+        b: list[Poly] = []
+        for f in system.constraints:
+            fp = ring.poly(f)
+            row = [ring.diff(fp, q) for q in s.q]
+            rate = ring.diff(fp, s.time)
+            for a, qd in zip(row, s.qd, strict=True):
+                add_into(rate, mul(a, ring.symbol(qd)))
+            A.append(row)
+            b.append(_at_rest(ring, s, rate))
+
+    with timer("tidy"):
+        M_expr = sp.ImmutableMatrix(n, n, [show(M[i][k]) for i in range(n) for k in range(n)])
+        F_expr = sp.ImmutableMatrix(n, 1, [show(F[i]) for i in range(n)])
+        A_expr = sp.ImmutableMatrix(len(A), n, [show(a) for row in A for a in row])
+        b_expr = sp.ImmutableMatrix(len(b), 1, [show(x) for x in b])
+        kinetic, potential, lagrangian = show(Tp), show(Up), show(Lp)
+
+    with timer("equations"):
+        equations = []
+        for i in range(n):
+            r: Poly = {}
+            for k in range(n):
+                if M[i][k]:
+                    add_into(r, mul(M[i][k], ring.symbol(s.qdd[k])))
+            add_into(r, F[i], -1)
+            for j, lam in enumerate(lambdas):
+                if A[j][i]:
+                    add_into(r, mul(A[j][i], ring.symbol(lam)), -1)
+            order = [s.qdd[i], *[a for a in s.qdd if a != s.qdd[i]]]
+            equations.append(equation(ring, r, order, s.q, budget) if simplify else show(r))
+
+    size = sum(len(M[i][k]) for i in range(n) for k in range(i, n)) + sum(len(x) for x in F)
     accelerations: dict[sp.Symbol, sp.Expr] | None = None
     status = "solved"
     if solve == "never":
@@ -191,76 +276,141 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     elif solve == "auto" and size > SOLVE_BUDGET:
         status = "skipped"
         notes.append(
-            f"the system is large (M and F have {size} operations): showing the mass-matrix form"
+            f"the system is large (M and F have {size} terms): showing the mass-matrix form"
             " M q̈ = F; use --solve always for explicit accelerations"
         )
     else:
-        solved = _solve(M, F, A, b, clean, simplify)
+        with timer("solve"):
+            solved = _cramer(M, F, A, b)
         if solved is None:
             status = "singular"
             notes.append(
                 "the mass matrix is singular: the accelerations are not determined by these"
                 " equations (a coordinate without inertia, or dependent coordinates)"
             )
+        elif isinstance(solved, str):
+            status = "skipped"
+            notes.append(solved)
         else:
-            accelerations = dict(zip(s.q, solved, strict=True))
-
-    L = clean(T - U)
+            numerators, denominators = solved
+            with timer("simplify"):
+                values = [
+                    quotient(ring, num, den, budget)
+                    if simplify
+                    else ring.expr(num, readable=False) / ring.expr(den, readable=False)
+                    for num, den in zip(numerators, denominators, strict=True)
+                ]
+            accelerations = dict(zip(s.q, values, strict=True))
+    notes.extend(budget.notes())
     return Derivation(
         system=system,
-        kinetic=clean(T),
-        potential=clean(U),
-        lagrangian=L,
-        mass_matrix=sp.ImmutableMatrix(M),
-        forcing=sp.ImmutableMatrix(F),
+        kinetic=kinetic,
+        potential=potential,
+        lagrangian=lagrangian,
+        mass_matrix=M_expr,
+        forcing=F_expr,
         equations=tuple(equations),
         multipliers=lambdas,
-        constraint_jacobian=sp.ImmutableMatrix(A),
-        constraint_bias=sp.ImmutableMatrix(b),
+        constraint_jacobian=A_expr,
+        constraint_bias=b_expr,
         accelerations=accelerations,
         solve_status=status,
         notes=tuple(notes),
+        timings=tuple(timer.phases),
     )
 
 
-def _solve(
-    M: sp.Matrix,
-    F: sp.Matrix,
-    A: sp.Matrix,
-    b: sp.Matrix,
-    clean: object,
-    simplify: bool,
-) -> Sequence[sp.Expr] | None:
-    """q̈ from [[M, −Aᵀ], [A, 0]] [q̈; λ] = [F; −b] by Cramer's rule, or None if singular."""
-    n = M.shape[0]
-    m = A.shape[0]
-    if m:
-        K = sp.zeros(n + m, n + m)
-        K[:n, :n] = M
-        K[:n, n:] = -A.T
-        K[n:, :n] = A
-        rhs = sp.Matrix.vstack(F, -b)
-    else:
-        K, rhs = M, F
-    size = n + m
-    tidy_fn = clean if callable(clean) else (lambda e: e)
-    if size == 1:
-        det = tidy_fn(K[0, 0])
-        if det == 0:
-            return None
-        return [tidy_ratio(rhs[0], det) if simplify else rhs[0] / det]
-    if K.is_diagonal():
-        diag = [tidy_fn(K[i, i]) for i in range(size)]
-        if any(d == 0 for d in diag):
-            return None
-        return [tidy_ratio(rhs[i], diag[i]) if simplify else rhs[i] / diag[i] for i in range(n)]
-    det = tidy_fn(K.det(method="berkowitz"))
-    if det == 0:
-        return None
-    out = []
-    for i in range(n):
-        Ki = K.copy()
-        Ki[:, i] = rhs
-        numerator = tidy_fn(Ki.det(method="berkowitz"))
-        out.append(tidy_ratio(numerator, det) if simplify else numerator / det)
+def add_into_copy(p: Poly, q: Poly, factor: int = 1) -> Poly:
+    """``p + factor * q`` (a new polynomial)."""
+    out = dict(p)
+    add_into(out, q, factor)
     return out
+
+
+def _cramer(
+    M: list[list[Poly]], F: list[Poly], A: list[list[Poly]], b: list[Poly]
+) -> tuple[list[Poly], list[Poly]] | str | None:
+    """q̈ = numerator/denominator from [[M, −Aᵀ], [A, 0]] [q̈; λ] = [F; −b] by Cramer's rule.
+
+    None if the system is singular; a note if an expansion exceeds :data:`EXPANSION_BUDGET`.
+    """
+    n, m = len(M), len(A)
+    size = n + m
+    K: list[list[Poly]] = [[{} for _ in range(size)] for _ in range(size)]
+    rhs: list[Poly] = [*F, *[scale(x, -1) for x in b]]
+    for i in range(n):
+        for k in range(n):
+            K[i][k] = M[i][k]
+        for j in range(m):
+            K[i][n + j] = scale(A[j][i], -1)
+            K[n + j][i] = A[j][i]
+    if all(not K[i][k] for i in range(size) for k in range(size) if i != k):
+        if any(not K[i][i] for i in range(n)):
+            return None
+        return [rhs[i] for i in range(n)], [K[i][i] for i in range(n)]
+    minors = _Minors(K)
+    try:
+        det = minors.det(tuple(range(size)), tuple(range(size)))
+        if not det:
+            return None
+        numerators = []
+        for i in range(n):
+            others = tuple(k for k in range(size) if k != i)
+            num: Poly = {}
+            for pos, r in enumerate(range(size)):
+                if not rhs[r]:
+                    continue
+                rows = tuple(x for x in range(size) if x != r)
+                minor = minors.det(rows, others)
+                if minor:
+                    sign = -1 if (pos + i) % 2 else 1
+                    add_into(num, mul(rhs[r], minor), sign)
+                minors.check(num)
+            numerators.append(num)
+    except _TooLarge as error:
+        return (
+            f"explicit accelerations were not formed: their expansion exceeds {error.terms}"
+            f" terms (budget {EXPANSION_BUDGET}); showing the mass-matrix form M q̈ = F"
+        )
+    return numerators, [det] * n
+
+
+class _TooLarge(Exception):
+    def __init__(self, terms: int):
+        self.terms = terms
+
+
+class _Minors:
+    """Determinants of submatrices of K by cofactor expansion along the first column, memoized."""
+
+    def __init__(self, K: list[list[Poly]]):
+        self.K = K
+        self.memo: dict[tuple[tuple[int, ...], tuple[int, ...]], Poly] = {}
+
+    def check(self, p: Poly) -> None:
+        if len(p) > EXPANSION_BUDGET:
+            raise _TooLarge(len(p))
+
+    def det(self, rows: tuple[int, ...], cols: tuple[int, ...]) -> Poly:
+        if not rows:
+            return constant(1)
+        key = (rows, cols)
+        got = self.memo.get(key)
+        if got is not None:
+            return got
+        if len(rows) == 1:
+            result = self.K[rows[0]][cols[0]]
+        else:
+            result = {}
+            c0, rest = cols[0], cols[1:]
+            for pos, r in enumerate(rows):
+                entry = self.K[r][c0]
+                if not entry:
+                    continue
+                sub = self.det(rows[:pos] + rows[pos + 1 :], rest)
+                if sub:
+                    add_into(result, mul(entry, sub), -1 if pos % 2 else 1)
+                    self.check(result)
+        self.memo[key] = result
+        return result
+

@@ -30,6 +30,7 @@ if TYPE_CHECKING:
     import sympy as sp
 
     from .mechanics import Derivation
+    from .model import System
 
 LANGUAGES = ("python", "c", "octave", "julia", "js")
 EXTENSIONS = {"python": ".py", "c": ".c", "octave": ".m", "julia": ".jl", "js": ".js"}
@@ -144,6 +145,19 @@ def _rewrite(expr: sp.Expr) -> sp.Expr:
     )
 
 
+def _renaming(system: System, language: str) -> dict[sp.Basic, sp.Basic]:
+    """Time → ``t``; each coordinate, velocity and parameter → its identifier in ``language``."""
+    import sympy as sp
+
+    s = system.state
+    symbols = (*s.q, *s.qd, *(p.symbol for p in system.parameters))
+    names = identifier_map([sym.name for sym in symbols], language)
+    rename: dict[sp.Basic, sp.Basic] = {s.time: sp.Symbol("t", real=True)}
+    for sym in symbols:
+        rename[sym] = sp.Symbol(names[sym.name], **sym.assumptions0)
+    return rename
+
+
 def build_program(derivation: Derivation, language: str = "python", name: str = "") -> Program:
     """Turn ``derivation`` into a :class:`Program` for ``language`` (CSE applied once)."""
     import sympy as sp
@@ -155,11 +169,8 @@ def build_program(derivation: Derivation, language: str = "python", name: str = 
     n = s.n
     user_state = (*s.q, *s.qd)
     user_params = tuple(p.symbol for p in system.parameters)
-    names = identifier_map([sym.name for sym in (*user_state, *user_params)], language)
-    time = sp.Symbol("t", real=True)
-    rename: dict[sp.Basic, sp.Basic] = {s.time: time}
-    for sym in (*user_state, *user_params):
-        rename[sym] = sp.Symbol(names[sym.name], **sym.assumptions0)
+    rename = _renaming(system, language)
+    time = rename[s.time]
 
     def prepare(e: sp.Expr) -> sp.Expr:
         return _rewrite(sp.sympify(e).xreplace(rename))
@@ -521,6 +532,27 @@ def emit_js(p: Program, *, module_footer: bool = True) -> str:
         out.append('if (typeof module !== "undefined" && module.exports) {')
         out.append("  module.exports = { rhs, defaultParameters, initialState };")
         out.append("}")
+    return "\n".join(out) + "\n"
+
+
+def emit_js_function(system: System, name: str, exprs: Sequence[sp.Expr]) -> str:
+    """A JavaScript ``function name(t, y, params)`` returning the array of ``exprs`` (with CSE)."""
+    import sympy as sp
+    from sympy.printing.jscode import jscode
+
+    rename = _renaming(system, "js")
+    s = system.state
+    prepared = [_rewrite(sp.sympify(e).xreplace(rename)) for e in exprs]
+    temporaries, reduced = sp.cse(prepared, symbols=sp.numbered_symbols("cse", real=True))
+    out = [f"function {name}(t, y, params) {{"]
+    for i, sym in enumerate((*s.q, *s.qd)):
+        out.append(f"  const {rename[sym]} = y[{i}];")
+    for p in system.parameters:
+        out.append(f"  const {rename[p.symbol]} = params[{_js_string(p.name)}];")
+    for sym, e in temporaries:
+        out.append(f"  const {sym} = {jscode(e)};")
+    out.append("  return [" + ", ".join(str(jscode(e)) for e in reduced) + "];")
+    out.append("}")
     return "\n".join(out) + "\n"
 
 

@@ -201,7 +201,7 @@ def to_json(result: Result) -> str:
         "energy_drift": result.energy_drift,
         "constraint_drift": result.constraint_drift,
     }
-    return json.dumps(data, indent=1, allow_nan=False) + "\n"
+    return json.dumps(data, allow_nan=False) + "\n"
 
 
 def write_result(result: Result, path: str | None) -> str | None:

@@ -1,0 +1,229 @@
+"""``lagrange simulate``: accuracy against analytic and independent references, and the CLI.
+
+References: the exact pendulum period 4 √(l/g) K(sin²(θ0/2)) (complete elliptic integral of
+the first kind); the damped driven oscillator integrated from a hand-written right-hand side;
+energy conservation of the elastic pendulum; the Cartesian pendulum's constraint.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+from scipy.integrate import solve_ivp
+from scipy.special import ellipk
+
+from lagrange_cli import numeric
+from lagrange_cli.cli import main
+from lagrange_cli.mechanics import Derivation, derive
+from lagrange_cli.model import load_system, parse_system
+from lagrange_cli.simulate import Result, simulate
+
+ROOT = Path(__file__).resolve().parent.parent
+SYSTEMS = ROOT / "systems"
+
+
+@functools.cache
+def derivation(name: str, solve: str = "auto") -> Derivation:
+    return derive(load_system(SYSTEMS / f"{name}.yaml"), solve=solve)
+
+
+def run(
+    name: str,
+    t_end: float = 10.0,
+    dt: float = 0.01,
+    solve: str = "auto",
+    sets: tuple[str, ...] = (),
+    initial: tuple[str, ...] = (),
+) -> Result:
+    d = derivation(name, solve)
+    values = numeric.resolve_parameters(d.system, sets, needed=numeric.needed_parameters(d))
+    model = numeric.build_model(d, values)
+    return simulate(model, numeric.resolve_initial(d.system, initial), t_end, dt)
+
+
+def test_elastic_pendulum_conserves_energy_over_10_s() -> None:
+    result = run("elastic_pendulum")
+    assert result.t[-1] == 10.0
+    assert result.energy_drift is not None
+    assert result.energy_drift < 1e-8
+    # the motion is not trivial: the spring stretches and the angle swings through zero
+    assert np.ptp(result.y[:, 0]) > 0.3
+    assert result.y[:, 1].min() < 0 < result.y[:, 1].max()
+
+
+@pytest.mark.parametrize("theta0", [0.1, 0.5])
+def test_simple_pendulum_period_matches_elliptic_integral(theta0: float) -> None:
+    g, length = 9.81, 1.0
+    period = 4 * math.sqrt(length / g) * ellipk(math.sin(theta0 / 2) ** 2)
+    periods = 5
+    result = run(
+        "simple_pendulum", t_end=periods * period, dt=period / 50, initial=(f"theta={theta0!r}",)
+    )
+    assert result.t[-1] == pytest.approx(periods * period, abs=1e-15)
+    # At a whole number of periods the pendulum is back at its turning point. Near it
+    # theta_dot(t) ≈ theta_ddot0 (t − t_turn), so the measured period error is:
+    theta_ddot0 = -(g / length) * math.sin(theta0)
+    error = result.y[-1, 1] / theta_ddot0 / periods
+    assert abs(error) / period < 1e-6
+    assert result.y[-1, 0] == pytest.approx(theta0, abs=1e-8)
+    # the small-angle formula is not what we match: it is off by about theta0²/16
+    small_angle = 2 * math.pi * math.sqrt(length / g)
+    assert abs(small_angle - period) / period > theta0**2 / 20
+
+
+def test_damped_driven_oscillator_matches_hand_written_rhs() -> None:
+    # m x'' + c x' + k x = F0 cos(w t): forces, dissipation and explicit time dependence
+    m, k, c, f0, w = 1.0, 4.0, 0.4, 1.0, 1.8
+    result = run("damped_driven_oscillator", t_end=20.0, dt=0.1)
+
+    def reference(t: float, y: list[float]) -> list[float]:
+        return [y[1], (f0 * math.cos(w * t) - c * y[1] - k * y[0]) / m]
+
+    expected = solve_ivp(
+        reference, (0, 20), [0.0, 0.0], t_eval=result.t, rtol=1e-12, atol=1e-13, method="DOP853"
+    ).y.T
+    assert np.max(np.abs(result.y - expected)) < 1e-8
+    assert result.energy_drift is None
+    assert result.summary().endswith(
+        "energy not conserved (dissipation, forces or explicit time dependence)"
+    )
+
+
+def test_constrained_pendulum_keeps_its_constraint_and_swings_like_a_pendulum() -> None:
+    result = run("cartesian_pendulum", t_end=5.0, dt=0.05)
+    assert result.constraint_drift is not None
+    assert result.constraint_drift < 1e-8
+    assert result.energy_drift is not None and result.energy_drift < 1e-8
+    theta = np.arctan2(result.y[:, 0], -result.y[:, 1])
+    theta0 = math.atan2(0.6, 0.8)
+    pendulum = run("simple_pendulum", t_end=5.0, dt=0.05, initial=(f"theta={theta0!r}",))
+    assert np.max(np.abs(theta - pendulum.y[:, 0])) < 1e-8
+
+
+@pytest.mark.parametrize("name", ["double_pendulum", "cartesian_pendulum", "kapitza_pendulum"])
+def test_mass_matrix_form_matches_explicit_accelerations(name: str) -> None:
+    explicit = run(name, t_end=2.0, dt=0.1)
+    numeric_solve = run(name, t_end=2.0, dt=0.1, solve="never")
+    assert numeric_solve.model.mode == "solve"
+    assert explicit.model.mode == "explicit"
+    assert np.max(np.abs(explicit.y - numeric_solve.y)) < 1e-8
+
+
+def test_overrides_change_the_motion() -> None:
+    # a stiffer spring oscillates faster: period of the radial mode ~ 2π √(m/k)
+    soft = run("elastic_pendulum", t_end=1.0, sets=("k=10",), initial=("theta=0", "l=1.5"))
+    stiff = run("elastic_pendulum", t_end=1.0, sets=("k=4*pi^2*4",), initial=("theta=0", "l=1.5"))
+    # with theta = 0 the motion is 1-D: l'' = g − k l / m; l(t) = g/k + (l0 − g/k) cos(√k t)
+    for result, k in ((soft, 10.0), (stiff, 16 * math.pi**2)):
+        t = result.t
+        expected = 9.81 / k + (1.5 - 9.81 / k) * np.cos(np.sqrt(k) * t)
+        assert np.max(np.abs(result.y[:, 0] - expected)) < 1e-9
+        assert np.max(np.abs(result.y[:, 1])) == 0.0
+
+
+def test_missing_velocity_defaults_to_zero_and_missing_coordinate_is_an_error() -> None:
+    system = parse_system(
+        "coordinates: [x, y]\nparameters: {m: {value: 2}}\n"
+        "particles: {p: {mass: m, position: [x, y]}}\ninitial: {x: 1}\n",
+        "two.yaml",
+    )
+    with pytest.raises(Exception) as error:
+        numeric.resolve_initial(system)
+    assert str(error.value) == (
+        "two.yaml: error: initial value of coordinate 'y' is missing: give it under 'initial'"
+        " in the file or use --initial y=VALUE"
+    )
+    assert numeric.resolve_initial(system, ["y=2", "x_dot=pi"]) == [1.0, 2.0, math.pi, 0.0]
+
+
+# -- the command line ----------------------------------------------------------------------------
+def invoke(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(main, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_cli_writes_csv_to_stdout_with_summary_on_stderr() -> None:
+    code, out, err = invoke(
+        "simulate", str(SYSTEMS / "simple_pendulum.yaml"), "--t-end", "1", "--dt", "0.5"
+    )
+    assert code == 0, err
+    lines = out.splitlines()
+    assert lines[0] == "t,theta,theta_dot,energy"
+    assert len(lines) == 4
+    t, theta, theta_dot, energy = map(float, lines[1].split(","))
+    assert (t, theta, theta_dot) == (0.0, 1.0, 0.0)
+    assert energy == pytest.approx(-9.81 * math.cos(1.0), rel=1e-15)
+    assert "simulated simple_pendulum to t = 1: 3 samples" in err
+    assert "relative energy drift" in err
+
+
+def test_cli_json_npz_and_plot(tmp_path: Path) -> None:
+    system = str(SYSTEMS / "elastic_pendulum.yaml")
+    code, out, err = invoke(
+        "simulate", system, "--t-end", "2", "-o", str(tmp_path / "a.json"),
+        "--plot", str(tmp_path / "p.png"),
+    )  # fmt: skip
+    assert code == 0, err
+    assert out == ""
+    data = json.loads((tmp_path / "a.json").read_text())
+    assert data["columns"] == ["t", "l", "theta", "l_dot", "theta_dot", "energy"]
+    assert len(data["values"]["t"]) == 201
+    assert data["parameters"] == {"m": 1.0, "g": 9.81, "k": 40.0}
+    assert data["energy_drift"] < 1e-8
+    png = (tmp_path / "p.png").read_bytes()
+    assert png.startswith(b"\x89PNG") and len(png) > 20_000
+    code, _, err = invoke("simulate", system, "--t-end", "2", "-o", str(tmp_path / "a.npz"))
+    assert code == 0, err
+    with np.load(tmp_path / "a.npz") as arrays:
+        assert sorted(arrays.files) == sorted(data["columns"])
+        np.testing.assert_allclose(arrays["theta"], data["values"]["theta"], rtol=0, atol=0)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("--set", "kk=3"), "--set kk=3: error: 'kk' is not a parameter\n"),
+        (("--set", "k"), "--set k: error: expected NAME=VALUE after --set, e.g. --set k=50"),
+        (("--set", "k=__import__('os')"), "--set k=__import__('os'): error:"),
+        (("--set", "k=-2"), "--set k=-2: error: parameter 'k' is positive, but the value is -2"),
+        (
+            ("--initial", "thetaa=1"),
+            "--initial thetaa=1: error: 'thetaa' is not a coordinate or velocity"
+            " (did you mean 'theta'?)",
+        ),
+        (("--t-end", "-1"), "--t-end: error: the end time must be positive, not -1"),
+        (("--rtol", "0"), "--rtol: error: the tolerance must be positive, not 0"),
+    ],
+)
+def test_cli_bad_options_exit_2(args: tuple[str, ...], message: str, tmp_path: Path) -> None:
+    target = tmp_path / "out.csv"
+    code, out, err = invoke(
+        "simulate", str(SYSTEMS / "elastic_pendulum.yaml"), *args, "-o", str(target)
+    )
+    assert code == 2
+    assert out == ""
+    assert err.startswith(message)
+    assert not target.exists()
+
+
+def test_cli_missing_parameter_value_is_named(tmp_path: Path) -> None:
+    path = tmp_path / "spring.yaml"
+    path.write_text(
+        "coordinates: [x]\nparameters: {m: {value: 1}, k: {}}\n"
+        "particles: {p: {mass: m, position: [x]}}\npotential: k*x**2/2\ninitial: {x: 1}\n"
+    )
+    code, _, err = invoke("simulate", str(path))
+    assert code == 2
+    assert err == (
+        f"{path}: error: parameter 'k' has no value: give it a 'value' in the file or use"
+        " --set k=VALUE\n"
+    )
+    code, out, err = invoke("simulate", str(path), "--set", "k=4", "--t-end", "1", "--dt", "1")
+    assert code == 0, err
+    assert float(out.splitlines()[-1].split(",")[1]) == pytest.approx(math.cos(2.0), abs=1e-10)

@@ -169,6 +169,13 @@ _FULL = {
     "litre": "liter", "minute": "minute", "hour": "hour", "day": "day",
 }  # fmt: skip
 _MICRO = ("u", "µ", "μ")
+# spellings people write that are not unit symbols here, and what they mean
+_MISSPELT = {
+    "sec": "s", "secs": "s", "seconds": "s", "hr": "h", "hrs": "h", "mins": "min",
+    "Kg": "kg", "KG": "kg", "kgs": "kg", "meters": "m", "metres": "m",
+    "degrees": "deg", "radians": "rad", "Nm": "N*m", "newtons": "N", "hz": "Hz", "HZ": "Hz",
+    "pa": "Pa",
+}  # fmt: skip
 _DIMENSIONLESS_NAMES = ("1", "dimensionless")
 
 
@@ -318,7 +325,11 @@ class _UnitParser:
         if kind == "name":
             found = _lookup(text)
             if found is None:
-                hint = suggest(text, unit_names())
+                hint = (
+                    f" (did you mean '{_MISSPELT[text]}'?)"
+                    if text in _MISSPELT
+                    else suggest(text, unit_names())
+                )
                 raise _UnitFail(
                     offset,
                     f"'{text}' is not a unit{hint}; units are SI symbols with optional prefixes"
@@ -399,7 +410,7 @@ def declared_units(spec: Spec, errors: Collector) -> dict[str, str]:
     parsed: dict[str, Unit] = {}
     for name, text in named:
         try:
-            parsed[name] = parse_unit(text.value, _locator(source, text.node))
+            parsed[name] = parse_unit(text.value, _locator(source, text))
         except InputError as error:
             errors.extend(error)
     time_name = spec.time.value if spec.time is not None else "t"
@@ -407,7 +418,7 @@ def declared_units(spec: Spec, errors: Collector) -> dict[str, str]:
         unit = parsed[time_name]
         if unit.dimension != TIME:
             errors.error(
-                source.location(spec.time_unit.node),
+                _at(source, spec.time_unit),
                 f"the unit of time must be a time (s, ms, min, ...), but '{unit.text}'"
                 f" is {unit.dimension.describe()}",
             )
@@ -422,8 +433,15 @@ def declared_units(spec: Spec, errors: Collector) -> dict[str, str]:
     return out
 
 
-def _locator(source: Source, node: yaml.Node) -> Callable[[int], Location]:
-    return lambda offset: source.location_in(node, offset)
+def _locator(source: Source, text: Text) -> Callable[[int], Location]:
+    start = getattr(text, "offset", 0)
+    return lambda offset: source.location_in(text.node, start + offset)
+
+
+def _at(source: Source, text: Text) -> Location:
+    """Where ``text`` (a name, perhaps one of several in a scalar) starts."""
+    offset = getattr(text, "offset", 0)
+    return source.location_in(text.node, offset) if offset else source.location(text.node)
 
 
 def velocity_unit(unit: str, time_unit: str = DEFAULT_TIME_UNIT) -> str:
@@ -499,7 +517,7 @@ class _Checker:
         for q in spec.coordinates:
             if q.value not in coordinates_with_units:
                 self.report(
-                    self.source.location(q.node),
+                    _at(self.source, q),
                     f"coordinate '{q.value}' has no unit (write coordinates as a mapping,"
                     f" '{q.value}: {{unit: m}}'); terms with it are not checked",
                     severity,
@@ -509,7 +527,7 @@ class _Checker:
         for p in spec.parameters:
             if p.unit is None:
                 self.report(
-                    self.source.location(p.name.node),
+                    _at(self.source, p.name),
                     f"parameter '{p.name.value}' has no unit (give 'unit: ...', or 'unit: 1'"
                     " if it is dimensionless); terms with it are not checked",
                     severity,
@@ -569,13 +587,15 @@ class _Parsed:
     lead: int
     offsets: tuple[int, ...]  # index in the rewritten text -> index in ``text``
     line_starts: tuple[int, ...]
+    start: int = 0  # where ``text`` starts in the node's value
 
     @classmethod
     def make(cls, text: Text, source: Source) -> _Parsed | None:
         rewritten: list[str] = []
         offsets: list[int] = []
         for i, char in enumerate(text.value):
-            rewritten.append("**" if char == "^" else char)
+            # '^' is power; line breaks (block scalars) are blanks, as for the expression parser
+            rewritten.append("**" if char == "^" else " " if char in "\n\r" else char)
             offsets.extend((i, i) if char == "^" else (i,))
         offsets.append(len(text.value))
         full = "".join(rewritten)
@@ -586,7 +606,10 @@ class _Parsed:
         except (SyntaxError, ValueError, RecursionError, MemoryError):
             return None  # the model has already reported it
         starts = (0, *(m.end() for m in re.finditer("\n", stripped)))
-        return cls(text.value, text.node, source, tree, stripped, lead, tuple(offsets), starts)
+        start = getattr(text, "offset", 0)
+        return cls(
+            text.value, text.node, source, tree, stripped, lead, tuple(offsets), starts, start
+        )
 
     def _index(self, line: int, col_bytes: int) -> int:
         start = self.line_starts[min(line - 1, len(self.line_starts) - 1)]
@@ -607,14 +630,14 @@ class _Parsed:
         """The text of ``node`` as written (a leading sign dropped) and where it starts."""
         start, end = self.span(node)
         segment = self.text[start:end]
-        stripped = segment.lstrip("+- \t")
-        if stripped and stripped != segment and isinstance(node, ast.UnaryOp):
+        stripped = segment.lstrip("+- \t")  # a term's sign is no part of its dimension
+        if stripped and stripped != segment:
             start += len(segment) - len(stripped)
             segment = stripped
         words = " ".join(segment.split())
         if len(words) > 60:
             words = words[:57] + "..."
-        return words, self.source.location_in(self.node, start)
+        return words, self.source.location_in(self.node, self.start + start)
 
 
 class _Walk:
@@ -833,7 +856,7 @@ def _factor(d: Dimension) -> str:
     return f"{d.formula()} ({name})" if name in _HINT_NAMES else d.formula()
 
 
-_HINT_NAMES = {"velocity", "acceleration", "frequency", "area"}
+_HINT_NAMES = {"velocity", "acceleration", "frequency"}
 
 
 def _simple(d: Dimension) -> bool:

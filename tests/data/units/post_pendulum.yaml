@@ -1,4 +1,5 @@
-# The blog post's rigid pendulum: its potential m*g*cos(theta) is a force, not an energy.
+# expect: 11:12: error: term 'm*g*cos(theta)' of potential has dimension mass*length/time^2 (force); expected energy (mass*length^2/time^2); missing a factor of length?
+# The blog post's rigid pendulum: U = m g cos(theta) is a force, not an energy (the length is missing).
 name: post_pendulum
 coordinates:
   theta: {unit: rad}

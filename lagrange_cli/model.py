@@ -8,21 +8,20 @@ problems of a file in one pass; the result, :class:`System`, is immutable and is
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import sympy as sp
-import yaml
 
 from .errors import Collector, InputError, Location
-from .expressions import parse_expression
-from .schema import BodySpec, Spec, Text, validate
+from .expressions import expression_size, names_in, parse_expression, suggest, to_float
+from .schema import BodySpec, ParameterSpec, Spec, Text, validate
 from .symbols import State, acceleration_name, name_problem, velocity_name
 from .units import declared_units
 from .yamlsource import Source, read_source
 
-MAX_DEFINITION_OPS = 20_000  # a definition (after substitution) larger than this is refused
+MAX_DEFINITION_SIZE = 20_000  # tree nodes of a definition, earlier definitions substituted
 
 
 @dataclass(frozen=True)
@@ -94,7 +93,7 @@ def load_system(path: str | Path) -> System:
 
 def parse_system(text: str, filename: str = "<string>", default_name: str | None = None) -> System:
     """Validate and build the system described by YAML ``text``."""
-    source = Source(filename, text)
+    source = Source(filename, text.removeprefix("\ufeff"))
     if default_name is None:
         default_name = Path(filename).stem if filename not in ("<string>", "<stdin>") else "system"
     errors = Collector()
@@ -103,18 +102,29 @@ def parse_system(text: str, filename: str = "<string>", default_name: str | None
 
 
 class _Builder:
+    """Names first (all of a file's structural and name errors in one pass), then expressions.
+
+    A definition that fails leaves a stand-in symbol behind (``poisoned``); an expression that
+    uses one is dropped without a second message, so one mistake gives one line.
+    """
+
     def __init__(self, spec: Spec, errors: Collector):
         self.spec = spec
         self.source = spec.source
         self.errors = errors
-        self.taken: dict[str, tuple[str, Text]] = {}
+        self.taken: dict[str, tuple[str, Text | None]] = {}
+        self.poisoned: set[sp.Symbol] = set()
+        self.later: dict[str, Text] = {}
+        self.uses: dict[str, set[str]] = {}
 
     def loc(self, text: Text) -> Location:
+        if text.offset:
+            return self.source.location_in(text.node, text.offset)
         return self.source.location(text.node)
 
     def where(self, text: Text) -> Callable[[int], Location]:
-        node = text.node
-        return lambda offset: self.source.location_in(node, offset)
+        node, start = text.node, text.offset
+        return lambda offset: self.source.location_in(node, start + offset)
 
     def claim(self, text: Text, role: str) -> bool:
         """Record ``text`` as the name of a ``role``; report a bad or clashing name."""
@@ -124,11 +134,16 @@ class _Builder:
             return False
         if text.value in self.taken:
             other_role, other = self.taken[text.value]
-            line = self.loc(other).line
-            self.errors.error(
-                self.loc(text),
-                f"'{text.value}' is already used as {other_role} (line {line})",
-            )
+            if other is None:
+                message = (
+                    f"'{text.value}' is {other_role}: choose another name, or name the time"
+                    " otherwise with 'time: ...'"
+                )
+            else:
+                message = (
+                    f"'{text.value}' is already used as {other_role} (line {self.loc(other).line})"
+                )
+            self.errors.error(self.loc(text), message)
             return False
         self.taken[text.value] = (role, text)
         return True
@@ -140,12 +155,12 @@ class _Builder:
         if time_text is not None:
             self.claim(time_text, "the time variable")
         else:
-            self.taken["t"] = ("the time variable", Text("t", spec.root))
+            self.taken["t"] = ("the time variable", None)
         coordinates = []
         for c in spec.coordinates:
             if self.claim(c, "a coordinate"):
                 coordinates.append(c.value)
-        parameters: list[tuple[ParameterSpecLike, sp.Symbol]] = []
+        parameters: list[tuple[ParameterSpec, sp.Symbol]] = []
         for p in spec.parameters:
             if self.claim(p.name, "a parameter"):
                 assumptions = {"positive": True} if p.positive else {"real": True}
@@ -156,26 +171,39 @@ class _Builder:
 
         self.scope: dict[str, sp.Expr] = dict(state.names())
         self.scope.update({sym.name: sym for _, sym in parameters})
+        velocities = {s.name for s in state.qd}
+        # where velocities are not allowed (positions, masses, constraints) they are not in scope,
+        # so that using one is reported at its own column
+        self.static_scope = {k: v for k, v in self.scope.items() if k not in velocities}
         values = self._parameter_values(parameters)
-        self.later = {name: text for (name, text) in ((d.value, d) for d, _ in spec.definitions)}
+        self.later = {d.value: d for d, _ in spec.definitions}
+        self.uses = {d.value: names_in(e.value) for d, e in spec.definitions}
 
         definitions = []
         for name_text, expr_text in spec.definitions:
+            name = name_text.value
             if not self.claim(name_text, "a definition"):
                 continue
-            expr = self.expr(expr_text, f"definition '{name_text.value}'", self_name=name_text.value)
-            self.later.pop(name_text.value, None)
-            if expr is None:
-                self.scope[name_text.value] = sp.Symbol(name_text.value)  # avoid cascades
-                continue
-            if sp.count_ops(expr) > MAX_DEFINITION_OPS:
+            expr = self.expr(expr_text, f"definition '{name}'", self_name=name)
+            self.later.pop(name, None)
+            if (
+                expr is not None
+                and expression_size(expr, MAX_DEFINITION_SIZE) > MAX_DEFINITION_SIZE
+            ):
                 self.errors.error(
                     self.loc(expr_text),
-                    f"definition '{name_text.value}' grows beyond {MAX_DEFINITION_OPS} operations",
+                    f"definition '{name}' grows beyond {MAX_DEFINITION_SIZE} terms once earlier"
+                    " definitions are substituted (introduce a coordinate or simplify)",
                 )
-                continue
-            self.scope[name_text.value] = expr
-            definitions.append((name_text.value, expr))
+                expr = None
+            if expr is None:
+                stand_in = sp.Dummy(name)
+                self.poisoned.add(stand_in)
+                expr = stand_in
+            else:
+                definitions.append((name, expr))
+            self.scope[name] = expr
+            self.static_scope[name] = expr
         self.later = {}
 
         particles = tuple(b for b in (self.body(s) for s in spec.particles) if b is not None)
@@ -183,8 +211,13 @@ class _Builder:
         names_seen: dict[str, Text] = {}
         for s in (*spec.particles, *spec.rigid_bodies):
             if s.name.value in names_seen:
-                self.errors.error(self.loc(s.name), f"body name '{s.name.value}' is used twice")
-            names_seen[s.name.value] = s.name
+                line = self.loc(names_seen[s.name.value]).line
+                self.errors.error(
+                    self.loc(s.name),
+                    f"body name '{s.name.value}' is used twice (first at line {line}): rename one",
+                )
+            else:
+                names_seen[s.name.value] = s.name
 
         kinetic = self.optional(spec.kinetic, "kinetic energy", velocities=True)
         potential = self.optional(spec.potential, "potential", velocities=True)
@@ -193,8 +226,10 @@ class _Builder:
         index = {q.name: i for i, q in enumerate(state.q)}
         for coord, expr_text in spec.forces:
             if coord.value not in index:
+                hint = suggest(coord.value, index) or f" (the coordinates are {', '.join(index)})"
                 self.errors.error(
-                    self.loc(coord), f"'{coord.value}' is not a coordinate; forces act on one"
+                    self.loc(coord),
+                    f"'{coord.value}' is not a coordinate: forces are given per coordinate{hint}",
                 )
                 continue
             expr = self.expr(expr_text, f"force on '{coord.value}'", velocities=True)
@@ -205,11 +240,12 @@ class _Builder:
             expr = self.expr(c, "constraint", velocities=False)
             if expr is None:
                 continue
-            if expr.is_number:
-                self.errors.error(self.loc(c), "constraint does not involve any coordinate")
-                continue
             if not expr.free_symbols & set(state.q):
-                self.errors.error(self.loc(c), "constraint does not involve any coordinate")
+                self.errors.error(
+                    self.loc(c),
+                    "constraint does not involve any coordinate (a constraint f = 0 restricts"
+                    " the coordinates)",
+                )
                 continue
             constraints.append(expr)
         if not (particles or bodies) and kinetic == 0 and not self.errors.diagnostics:
@@ -242,18 +278,51 @@ class _Builder:
         )
 
     # -- expressions ---------------------------------------------------------------------------
-    def unknown(self, name: str, self_name: str | None = None) -> str | None:
+    def unknown(self, name: str, self_name: str | None, what: str) -> str | None:
+        """Why ``name`` is not in scope, when there is more to say than "undefined"."""
         if name == self_name:
-            return f"definition '{name}' refers to itself"
+            return f"definition '{name}' refers to itself: a definition cannot use its own name"
         if name in self.later:
+            cycle = self._cycle(name, self_name)
+            if cycle:
+                return (
+                    f"definitions refer to each other in a cycle ({' -> '.join(cycle)}):"
+                    " write one of them without the others"
+                )
             line = self.loc(self.later[name]).line
             return (
-                f"'{name}' is defined later (line {line}); definitions may only use earlier ones"
+                f"'{name}' is defined later (line {line}); definitions may only use earlier ones:"
+                " move it up"
             )
-        for q in self.state.q:
+        for q, qd in zip(self.state.q, self.state.qd, strict=True):
+            if name == qd.name:
+                return f"{what} cannot depend on velocities ({name})"
             if name == acceleration_name(q.name):
-                return f"accelerations like '{name}' cannot appear in a system file"
+                return (
+                    f"accelerations like '{name}' cannot appear in a system file (the equations"
+                    " of motion determine them)"
+                )
+        for suffix in ("_dot", "_ddot"):
+            base = name.removesuffix(suffix)
+            if base != name and base in self.scope:
+                return f"'{name}' would be a derivative of '{base}', which is not a coordinate"
         return None
+
+    def _cycle(self, start: str, target: str | None) -> list[str]:
+        """A chain of later definitions from ``start`` back to ``target``, if there is one."""
+        if target is None:
+            return []
+        paths = [[target, start]]
+        seen = {start}
+        while paths:
+            path = paths.pop(0)
+            for used in sorted(self.uses.get(path[-1], ())):
+                if used == target:
+                    return [*path, target]
+                if used in self.later and used not in seen:
+                    seen.add(used)
+                    paths.append([*path, used])
+        return []
 
     def expr(
         self,
@@ -266,24 +335,43 @@ class _Builder:
         try:
             expr = parse_expression(
                 text.value,
-                self.scope,
+                self.scope if velocities else self.static_scope,
                 self.where(text),
                 time_derivative=self.state.dt,
                 time_name=self.state.time.name,
-                unknown=lambda name: self.unknown(name, self_name),
+                unknown=lambda name: self.unknown(name, self_name, what),
             )
         except InputError as error:
             self.errors.extend(error)
             return None
         free = expr.free_symbols
+        if free & self.poisoned:
+            return None  # uses a definition that failed: already reported
         if free & set(self.state.qdd):
             self.errors.error(
-                self.loc(text), f"{what} contains an acceleration (diff of a velocity)"
+                self.loc(text),
+                f"{what} contains an acceleration (diff() of a velocity); a system file may use"
+                " coordinates and velocities only",
             )
             return None
         if not velocities and free & set(self.state.qd):
             names = ", ".join(sorted(s.name for s in free & set(self.state.qd)))
             self.errors.error(self.loc(text), f"{what} cannot depend on velocities ({names})")
+            return None
+        return expr
+
+    def constant(self, expr: sp.Expr | None, text: Text, what: str) -> sp.Expr | None:
+        """``expr`` if it is constant in time (no coordinates, velocities or time), else None."""
+        if expr is None:
+            return None
+        state = self.state
+        varying = expr.free_symbols & {state.time, *state.q, *state.qd}
+        if varying:
+            names = ", ".join(sorted(str(s) for s in varying))
+            self.errors.error(
+                self.loc(text),
+                f"{what} must be constant (numbers and parameters), but it depends on {names}",
+            )
             return None
         return expr
 
@@ -294,11 +382,17 @@ class _Builder:
 
     def body(self, spec: BodySpec) -> Body | None:
         label = spec.name.value
-        mass = self.expr(spec.mass, f"mass of '{label}'", velocities=False)
+        what = f"mass of '{label}'"
+        mass = self.constant(self.expr(spec.mass, what, velocities=False), spec.mass, what)
+        if mass is not None and mass.is_nonpositive:
+            self.errors.error(self.loc(spec.mass), f"{what} must be positive, got {mass}")
+            mass = None
         position = [self.expr(p, f"position of '{label}'", velocities=False) for p in spec.position]
         inertia = angle = None
         if spec.inertia is not None and spec.angle is not None:
-            inertia = self.expr(spec.inertia, f"inertia of '{label}'", velocities=False)
+            what = f"inertia of '{label}'"
+            inertia = self.expr(spec.inertia, what, velocities=False)
+            inertia = self.constant(inertia, spec.inertia, what)
             angle = self.expr(spec.angle, f"angle of '{label}'", velocities=False)
             if inertia is None or angle is None:
                 return None
@@ -341,14 +435,26 @@ class _Builder:
         return Body(label, mass, position, rotation=rotation, inertia_tensor=tensor)
 
     # -- numbers -------------------------------------------------------------------------------
-    def number(self, text: Text, scope: dict[str, sp.Expr], what: str) -> float | None:
+    def number(
+        self, text: Text, scope: dict[str, sp.Expr], what: str, pending: Mapping[str, str]
+    ) -> float | None:
+        """The value of ``text``: a number, or an expression of numbers and known values.
+
+        ``pending`` explains names that have no value here (name -> why).
+        """
+
+        def unknown(name: str) -> str:
+            if name in pending:
+                return f"{what} must be a number, and '{name}' {pending[name]}"
+            return f"{what} must be a number, not '{name}'"
+
         try:
-            expr = parse_expression(text.value, scope, self.where(text))
+            expr = parse_expression(text.value, scope, self.where(text), unknown=unknown)
         except InputError as error:
             self.errors.extend(error)
             return None
         try:
-            value = float(sp.N(expr))
+            value = to_float(expr)
         except (TypeError, ValueError):
             self.errors.error(self.loc(text), f"{what} must be a real number")
             return None
@@ -358,14 +464,19 @@ class _Builder:
         return value
 
     def _parameter_values(
-        self, parameters: list[tuple[ParameterSpecLike, sp.Symbol]]
+        self, parameters: list[tuple[ParameterSpec, sp.Symbol]]
     ) -> dict[str, float]:
         values: dict[str, float] = {}
+        pending = {sym.name: "has no value yet (a value may use those given before it)"
+                   for _, sym in parameters}  # fmt: skip
+        pending.update({name: "is not a parameter" for name in self.state.names()})
         for p, sym in parameters:
             if p.value is None:
+                pending[sym.name] = "has no value"
                 continue
             known: dict[str, sp.Expr] = {k: sp.Float(v) for k, v in values.items()}
-            value = self.number(p.value, known, f"value of '{sym.name}'")
+            value = self.number(p.value, known, f"value of '{sym.name}'", pending)
+            pending[sym.name] = "has no value (see its own error)"
             if value is None:
                 continue
             if p.positive and value <= 0:
@@ -376,28 +487,22 @@ class _Builder:
                 )
                 continue
             values[sym.name] = value
+        self.pending = pending
         return values
 
     def _initial(self, values: dict[str, float]) -> tuple[tuple[str, float], ...]:
-        allowed = {q.name for q in self.state.q} | {velocity_name(q.name) for q in self.state.q}
+        names = [n for q in self.state.q for n in (q.name, velocity_name(q.name))]
         known: dict[str, sp.Expr] = {k: sp.Float(v) for k, v in values.items()}
+        pending = {**self.pending, **{n: "is part of the state" for n in self.state.names()}}
         out = []
         for name, value_text in self.spec.initial:
-            if name.value not in allowed:
-                hint = ""
-                from .expressions import suggest
-
-                hint = suggest(name.value, sorted(allowed))
+            if name.value not in names:
+                hint = suggest(name.value, names) or f" (expected {', '.join(names)})"
                 self.errors.error(
-                    self.loc(name),
-                    f"'{name.value}' is not a coordinate or velocity{hint}",
+                    self.loc(name), f"'{name.value}' is not a coordinate or a velocity{hint}"
                 )
                 continue
-            value = self.number(value_text, known, f"initial value of '{name.value}'")
+            value = self.number(value_text, known, f"initial value of '{name.value}'", pending)
             if value is not None:
                 out.append((name.value, value))
         return tuple(out)
-
-
-ParameterSpecLike = object  # the schema's ParameterSpec; kept loose to avoid a cycle in types
-_ = yaml

@@ -161,10 +161,11 @@ SUBTABLES: dict[str, tuple[Key, ...]] = {
 
 @dataclass(frozen=True)
 class Text:
-    """A scalar from the file: its text and the node it came from (for locations)."""
+    """A scalar from the file: its text, the node it came from and where in it the text starts."""
 
     value: str
     node: yaml.Node
+    offset: int = 0  # of the text in the node's value (a name in "l, theta" is not at 0)
 
 
 @dataclass(frozen=True)
@@ -241,9 +242,7 @@ def validate(source: Source, default_name: str, errors: Collector | None = None)
             Location(source.name, 1, 1), "file is empty: a system needs at least 'coordinates'"
         )
     if not isinstance(root, yaml.MappingNode):
-        raise InputError(
-            source.location(root), f"expected a mapping of keys, got {kind(root)}"
-        )
+        raise InputError(source.location(root), f"expected a mapping of keys, got {kind(root)}")
     v = _Validator(source, errors)
     items = v.mapping_items(root, KEYS, "key")
     fields: dict[str, object] = {}
@@ -278,6 +277,10 @@ class _Validator:
             name = key_node.value
             if name not in known:
                 hint = suggest(name, known)
+                if not hint and what == "key":
+                    hint = " (docs/system-file.md lists the keys of a system file)"
+                elif not hint:
+                    hint = f" (expected {_names(keys)})"
                 self.fail(key_node, f"unknown {what} '{name}'{hint}")
                 continue
             out[name] = value
@@ -299,26 +302,32 @@ class _Validator:
     def name_list(self, node: yaml.Node, what: str) -> tuple[Text, ...] | None:
         if isinstance(node, yaml.ScalarNode) and not node.tag.endswith(":null"):
             # a single name, or a comma-separated string "l, theta", is accepted as a list
-            parts = [p.strip() for p in node.value.split(",")]
-            if all(parts):
-                return tuple(Text(p, node) for p in parts)
+            parts: list[tuple[str, int]] = []
+            start = 0
+            for piece in node.value.split(","):
+                parts.append((piece.strip(), start + len(piece) - len(piece.lstrip())))
+                start += len(piece) + 1
+            if all(p for p, _ in parts):
+                return tuple(Text(p, node, at) for p, at in parts)
         if not isinstance(node, yaml.SequenceNode):
             self.fail(node, f"expected a list of {what}, got {kind(node)}")
             return None
-        out = []
+        out: list[Text] = []
         for item in node.value:
             t = self.scalar(item, f"a name of {what[:-1] if what.endswith('s') else what}")
             if t is not None:
                 out.append(t)
         return tuple(out)
 
-    def pairs(self, node: yaml.Node, what: str) -> tuple[tuple[Text, Text], ...] | None:
+    def pairs(
+        self, node: yaml.Node, what: str, value_what: str = "an expression"
+    ) -> tuple[tuple[Text, Text], ...] | None:
         if not isinstance(node, yaml.MappingNode):
             self.fail(node, f"expected a mapping of {what}, got {kind(node)}")
             return None
         out = []
         for key_node, value in node.value:
-            value_text = self.scalar(value, "an expression")
+            value_text = self.scalar(value, value_what)
             if value_text is not None:
                 out.append((Text(key_node.value, key_node), value_text))
         return tuple(out)
@@ -389,9 +398,7 @@ class _Validator:
         return result
 
     def key_parameters(self, node: yaml.Node) -> tuple[ParameterSpec, ...] | None:
-        if isinstance(node, yaml.SequenceNode | yaml.ScalarNode) and not node.tag.endswith(
-            ":null"
-        ):
+        if isinstance(node, yaml.SequenceNode | yaml.ScalarNode) and not node.tag.endswith(":null"):
             names = self.name_list(node, "parameters")
             return None if names is None else tuple(ParameterSpec(n) for n in names)
         if not isinstance(node, yaml.MappingNode):
@@ -425,7 +432,7 @@ class _Validator:
     def key_definitions(self, node: yaml.Node) -> tuple[tuple[Text, Text], ...] | None:
         if isinstance(node, yaml.SequenceNode):
             # also accept a list of one-key mappings, the other common way to write order
-            out = []
+            out: list[tuple[Text, Text]] = []
             for item in node.value:
                 if isinstance(item, yaml.MappingNode) and len(item.value) == 1:
                     part = self.pairs(item, "definitions")
@@ -444,7 +451,8 @@ class _Validator:
             if not isinstance(value, yaml.MappingNode):
                 self.fail(value, f"expected a mapping with keys {_names(keys)}, got {kind(value)}")
                 continue
-            items = self.mapping_items(value, keys, f"key of {what[:-1]}")
+            singular = {"particles": "particle", "rigid_bodies": "rigid body"}.get(what, what)
+            items = self.mapping_items(value, keys, f"key of {singular}")
             if any(k.required and k.name not in items for k in keys):
                 continue
             mass = self.scalar(items["mass"], "an expression for the mass")
@@ -495,8 +503,14 @@ class _Validator:
         if not isinstance(node, yaml.SequenceNode):
             self.fail(node, f"expected a list of 1 to 3 coordinates [x, y, z], got {kind(node)}")
             return None
-        if not 1 <= len(node.value) <= 3:
-            self.fail(node, f"a position has 1 to 3 components, got {len(node.value)}")
+        if not node.value:
+            self.fail(node, "a position has 1 to 3 components [x, y, z], got none")
+            return None
+        if len(node.value) > 3:
+            self.fail(
+                node.value[3],
+                f"a position has at most 3 components [x, y, z], got {len(node.value)}",
+            )
             return None
         parts = [self.scalar(item, "an expression") for item in node.value]
         if any(p is None for p in parts):
@@ -602,7 +616,7 @@ class _Validator:
         return tuple(out)
 
     def key_initial(self, node: yaml.Node) -> tuple[tuple[Text, Text], ...] | None:
-        return self.pairs(node, "initial values")
+        return self.pairs(node, "initial values", "a number")
 
 
 def _names(keys: tuple[Key, ...]) -> str:

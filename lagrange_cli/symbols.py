@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import keyword
 import re
+import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -54,6 +55,11 @@ _RESERVED_PATTERNS = (
     (re.compile(r"lambda_\d+\Z"), "names 'lambda_N' are reserved for constraint multipliers"),
     (re.compile(r"p_.+\Z"), "names starting 'p_' are reserved for generalized momenta"),
 )
+_GREEK_LETTERS = {
+    chr(c): unicodedata.name(chr(c)).split()[-1]
+    for c in range(0x391, 0x3CA)
+    if unicodedata.name(chr(c), "").startswith("GREEK")
+}
 
 
 def name_problem(name: str) -> str | None:
@@ -61,11 +67,23 @@ def name_problem(name: str) -> str | None:
     if len(name) > MAX_NAME_LENGTH:
         return f"name is longer than {MAX_NAME_LENGTH} characters"
     if not NAME_PATTERN.match(name):
+        hint = ""
+        if name in _GREEK_LETTERS:
+            letter = _GREEK_LETTERS[name]
+            hint = f": write '{letter.lower() if name.islower() else letter.title()}'"
+        return f"'{name}' is not a valid name (an ASCII letter, then letters, digits or '_'){hint}"
+    if name in FUNCTIONS or name == "diff":
+        return f"'{name}' is reserved: it is a function; choose another name"
+    if name in CONSTANTS:
+        return f"'{name}' is reserved: it is a constant; choose another name"
+    if keyword.iskeyword(name):
+        example = " (such as 'lam')" if name == "lambda" else ""
         return (
-            f"'{name}' is not a valid name (a letter, then letters, digits or '_')"
+            f"'{name}' is reserved: it is a Python keyword, and expressions are read as Python"
+            f" syntax; choose another name{example}"
         )
     if name in RESERVED:
-        return f"'{name}' is a reserved name"
+        return f"'{name}' is reserved: SymPy reads it as one of its own objects; choose another"
     for pattern, why in _RESERVED_PATTERNS:
         if pattern.match(name):
             return f"'{name}' is reserved: {why}"
@@ -73,10 +91,12 @@ def name_problem(name: str) -> str | None:
 
 
 def velocity_name(name: str) -> str:
+    """The name of the velocity of coordinate ``name``."""
     return f"{name}_dot"
 
 
 def acceleration_name(name: str) -> str:
+    """The name of the acceleration of coordinate ``name``."""
     return f"{name}_ddot"
 
 
@@ -108,7 +128,7 @@ class State:
         return len(self.q)
 
     def dt(self, expr: sp.Expr) -> sp.Expr:
-        """Total time derivative of ``expr`` (a function of q, q_dot, q_ddot? no: q, q_dot, t).
+        """Total time derivative of ``expr``, a function of q, q_dot and t (chain rule).
 
         Accelerations in ``expr`` are refused by the callers; here they would be treated as
         constants, which is why they must not be there.

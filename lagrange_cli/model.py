@@ -47,6 +47,7 @@ class Body:
     angle: sp.Expr | None = None
     rotation: sp.ImmutableMatrix | None = None  # 3-D: R(q, t), body axes as columns
     inertia_tensor: sp.ImmutableMatrix | None = None  # 3-D: about the centre, in body axes
+    rotation_sequence: tuple[str, tuple[sp.Expr, ...]] | None = None  # 3-D: (ZXZ, angles)
 
 
 @dataclass(frozen=True)
@@ -411,6 +412,7 @@ class _Builder:
         orientation = spec.orientation
         assert orientation is not None
         what = f"orientation of '{label}'"
+        sequence: tuple[str, tuple[sp.Expr, ...]] | None = None
         components = [self.expr(c, f"inertia of '{label}'", velocities=False)
                       for c in spec.inertia_components]  # fmt: skip
         if orientation.matrix:
@@ -428,11 +430,11 @@ class _Builder:
             angles = [self.expr(a, what, velocities=False) for a in orientation.angles]
             if None in angles or None in components:
                 return None
-            rotation = rigid3d.sequence_rotation(
-                orientation.sequence.value, tuple(a for a in angles if a is not None)
-            )
+            sequence = (orientation.sequence.value.upper(), tuple(a for a in angles if a is not None))
+            rotation = rigid3d.sequence_rotation(*sequence)
         tensor = rigid3d.inertia_matrix(tuple(c for c in components if c is not None))
-        return Body(label, mass, position, rotation=rotation, inertia_tensor=tensor)
+        return Body(label, mass, position, rotation=rotation, inertia_tensor=tensor,
+                    rotation_sequence=sequence)  # fmt: skip
 
     # -- numbers -------------------------------------------------------------------------------
     def number(

@@ -119,30 +119,58 @@ def rotation_matrices(system: System) -> dict[str, sp.ImmutableMatrix]:
     return {b.name: b.rotation for b in system.rigid_bodies if b.rotation is not None}
 
 
-def angular_velocity(rotation: sp.Matrix, state: State) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
-    """ω in body axes, from ω̃ = Rᵀ Ṙ (Ṙ by the chain rule), each component tidied."""
+Omega = tuple[sp.Expr, sp.Expr, sp.Expr]
+
+
+def angular_velocity(rotation: sp.Matrix, state: State) -> Omega:
+    """ω in body axes, from ω̃ = Rᵀ Ṙ (Ṙ by the chain rule), each component simplified."""
     return _angular_velocity(sp.ImmutableMatrix(rotation), state)
 
 
 @functools.lru_cache(maxsize=256)
-def _angular_velocity(
-    rotation: sp.ImmutableMatrix, state: State
-) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+def _angular_velocity(rotation: sp.ImmutableMatrix, state: State) -> Omega:
     rate = rotation.applyfunc(state.dt)
     w = rotation.T * rate  # skew-symmetric: ω̃ = [[0, −ω₃, ω₂], [ω₃, 0, −ω₁], [−ω₂, ω₁, 0]]
-    return (tidy(w[2, 1]), tidy(w[0, 2]), tidy(w[1, 0]))
+    return (short(w[2, 1]), short(w[0, 2]), short(w[1, 0]))
+
+
+def sequence_angular_velocity(sequence: str, angles: tuple[sp.Expr, ...], state: State) -> Omega:
+    """ω in body axes of R = R_a(α) R_b(β) R_c(γ): Rᵀ Ṙ by the product rule, term by term.
+
+    Rᵀ Ṙ = Σ_k (R_k+1 … R_3)ᵀ (R_kᵀ Ṙ_k) (R_k+1 … R_3), and R_kᵀ Ṙ_k is the skew matrix of
+    e_k times the k-th angle's rate, so ω = R_cᵀ R_bᵀ e_a α̇ + R_cᵀ e_b β̇ + e_c γ̇, exactly
+    (no sin² + cos² left to simplify): the textbook form, e.g. ω₃ = ψ̇ + φ̇ cos θ.
+    """
+    axes = sequence.upper()
+    omega = sp.zeros(3, 1)
+    after = sp.eye(3)  # R_k+1 … R_3, built from the last rotation back
+    for k in (2, 1, 0):
+        unit = sp.zeros(3, 1)
+        unit[_AXIS[axes[k]]] = 1
+        omega += after.T * unit * state.dt(angles[k])
+        after = axis_rotation(axes[k], angles[k]) * after
+    return (omega[0], omega[1], omega[2])
+
+
+def body_angular_velocity(body: Body, state: State) -> Omega | None:
+    """ω in body axes of a 3-D body (None for other bodies)."""
+    if body.rotation_sequence is not None:
+        return sequence_angular_velocity(*body.rotation_sequence, state)
+    if body.rotation is not None:
+        return angular_velocity(body.rotation, state)
+    return None
 
 
 def rotational_kinetic_energy(body: Body, state: State) -> sp.Expr:
     """½ ωᵀ I ω of a 3-D body (0 for a particle or a planar body), in textbook form."""
-    if body.rotation is None or body.inertia_tensor is None:
+    w = body_angular_velocity(body, state)
+    if w is None or body.inertia_tensor is None:
         return sp.S.Zero
-    return _rotational(body.rotation, body.inertia_tensor, state)
+    return _rotational(w, body.inertia_tensor)
 
 
 @functools.lru_cache(maxsize=256)
-def _rotational(rotation: sp.ImmutableMatrix, inertia: sp.ImmutableMatrix, state: State) -> sp.Expr:
-    w = _angular_velocity(rotation, state)
+def _rotational(w: Omega, inertia: sp.ImmutableMatrix) -> sp.Expr:
     # Equal moments are grouped: I₁(ω₁² + ω₂²) simplifies (θ̇² + φ̇² sin²θ for Euler angles),
     # while a lone axis keeps its square, (ψ̇ + φ̇ cos θ)², as textbooks write it.
     groups: dict[sp.Expr, list[int]] = {}
@@ -154,7 +182,7 @@ def _rotational(rotation: sp.ImmutableMatrix, inertia: sp.ImmutableMatrix, state
         if len(axes) == 1:
             total += moment * w[axes[0]] ** 2 / 2
         else:
-            total += moment * tidy(sp.Add(*[w[i] ** 2 for i in axes])) / 2
+            total += moment * short(sp.Add(*[w[i] ** 2 for i in axes])) / 2
     for i, j in ((0, 1), (1, 2), (2, 0)):
         if inertia[i, j] != 0:
             total += inertia[i, j] * w[i] * w[j]
@@ -167,13 +195,60 @@ def rotational_energy(system: System) -> sp.Expr:
 
 
 def translational_kinetic_energy(body: Body, state: State) -> sp.Expr:
-    """½ m v·v of a body's centre of mass, tidied."""
-    return tidy(body.mass * sp.Add(*[state.dt(x) ** 2 for x in body.position]) / 2)
+    """½ m v·v of a body's centre of mass, simplified."""
+    return short(body.mass * sp.Add(*[state.dt(x) ** 2 for x in body.position]) / 2)
 
 
 def body_kinetic_energy(body: Body, state: State) -> sp.Expr:
     """A body's whole kinetic energy: ½ m v·v, plus ½ I φ̇² (planar) or ½ ωᵀ I ω (3-D)."""
     total = translational_kinetic_energy(body, state)
     if body.inertia is not None and body.angle is not None:
-        total += tidy(body.inertia * state.dt(body.angle) ** 2 / 2)
+        total += short(body.inertia * state.dt(body.angle) ** 2 / 2)
     return total + rotational_kinetic_energy(body, state)
+
+
+# -- a small, predictable simplifier for the textbook forms ---------------------------------------
+SHORT_BUDGET = 3_000  # operations; larger expressions are left to ``tidy`` alone
+
+
+def short(expr: sp.Expr) -> sp.Expr:
+    """The shorter of :func:`~lagrange_cli.simplification.tidy` and a Pythagorean form.
+
+    The Pythagorean form expands, then uses sin² + cos² = 1 in whichever direction shortens,
+    and pulls out constant factors: ``M l² (φ̇² sin²θ + θ̇²)/2`` rather than a double angle.
+    """
+    expr = sp.sympify(expr)
+    if expr.is_number or expr.is_Symbol:
+        return expr
+    candidates = []
+    if sp.count_ops(expr) <= SHORT_BUDGET:
+        e = _pythagoras(sp.expand(expr, power_exp=False, power_base=False, log=False))
+        candidates += [_constants_out(e), e]
+    candidates.append(tidy(expr))
+    return min(candidates, key=sp.count_ops)  # the first of the shortest
+
+
+def _pythagoras(expr: sp.Expr) -> sp.Expr:
+    best, size = expr, sp.count_ops(expr)
+    for x in sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key):
+        for old, new in ((sp.sin(x), 1 - sp.cos(x) ** 2), (sp.cos(x), 1 - sp.sin(x) ** 2)):
+            powers = {p: new ** (p.exp // 2) * old ** (p.exp % 2)
+                      for p in best.atoms(sp.Pow)
+                      if p.base == old and p.exp.is_Integer and p.exp >= 2}  # fmt: skip
+            if not powers:
+                continue
+            candidate = sp.expand(best.xreplace(powers), power_exp=False, power_base=False)
+            n = sp.count_ops(candidate)
+            if n < size:
+                best, size = candidate, n
+    return best
+
+
+def _constants_out(expr: sp.Expr) -> sp.Expr:
+    """``factor_terms``, keeping it only if what comes out is free of the (real) state."""
+    factored = sp.factor_terms(expr)
+    _, factors = factored.as_coeff_mul()
+    outside = [f for f in factors if not f.is_Add]
+    if any(not s.is_positive for f in outside for s in f.free_symbols):
+        return expr
+    return factored

@@ -143,6 +143,11 @@ def main(traceback: bool) -> None:
     is_flag=True,
     help="A coordinate or parameter without a unit is an error, not a warning (docs/units.md).",
 )
+@click.option(
+    "--steps",
+    is_flag=True,
+    help="A step-by-step transcript: velocities, energies, each derivative (docs/steps.md).",
+)
 @report_errors
 def derive(
     file: str,
@@ -152,6 +157,7 @@ def derive(
     solve: str,
     output: str | None,
     strict_units: bool = False,
+    steps: bool = False,
 ) -> None:
     """Derive the Lagrangian, Euler–Lagrange equations and accelerations of FILE.
 
@@ -180,7 +186,12 @@ def derive(
     where = "<stdin>" if file == "-" else file
     for note in derivation.notes:
         warn(where, note)
-    text = render(derivation, fmt, standalone=standalone)
+    if steps:  # the step-by-step transcript (issue 8)
+        from .steps import render_steps
+
+        text = render_steps(derivation, fmt, standalone=standalone)
+    else:
+        text = render(derivation, fmt, standalone=standalone)
     emit(text, output)
 
 

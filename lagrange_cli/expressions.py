@@ -108,6 +108,18 @@ def parse_expression(
         raise InputError(where(fail.offset), fail.message) from None
 
 
+def names_in(text: str) -> set[str]:
+    """The names that expression ``text`` uses (none if it does not parse); never evaluates."""
+    if len(text) > MAX_LENGTH:
+        return set()
+    code, _ = _rewrite(text)
+    try:
+        tree = ast.parse(code.strip(), mode="eval")
+    except (SyntaxError, RecursionError, MemoryError, ValueError):
+        return set()
+    return {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
+
+
 # -- constants as floats ------------------------------------------------------------------------
 def _sec(x: float) -> float:
     return 1 / math.cos(x)

@@ -127,7 +127,7 @@ def identifier_map(names: Sequence[str], language: str) -> dict[str, str]:
     out: dict[str, str] = {}
     for name in names:
         ident = name
-        while ident in reserved or ident in taken or ident.startswith("cse"):
+        while ident in reserved or ident in taken or re.fullmatch(r"cse\d+", ident):
             ident += "_"
         taken.add(ident)
         out[name] = ident

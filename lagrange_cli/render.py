@@ -363,9 +363,28 @@ def render_latex(d: Derivation, standalone: bool = False, sections: Sequence[Sec
         "\\allowdisplaybreaks\n"
         "\\begin{document}\n"
         f"\\section*{{{title}}}\n{description}\n"
+        f"{_latex_parameters(d)}"
         f"{body}"
         "\\end{document}\n"
     )
+
+
+def _latex_parameters(d: Derivation) -> str:
+    """The parameters as a table: symbol, value, unit (when units are declared), description."""
+    s = d.system
+    if not s.parameters:
+        return ""
+    from .units import latex_unit
+
+    head = ["symbol", "value", *(["unit"] if s.units else []), "description"]
+    rows = [" & ".join(head) + " \\\\ \\hline"]
+    for p in s.parameters:
+        cells = [f"${latex_name(p.name)}$", "" if p.value is None else f"{p.value:g}"]
+        if s.units:
+            cells.append(f"${latex_unit(p.unit)}$" if p.unit else "")
+        rows.append(" & ".join([*cells, _latex_escape(p.description)]) + " \\\\")
+    table = "\n".join([f"\\begin{{tabular}}{{{'l' * len(head)}}}", *rows, "\\end{tabular}"])
+    return f"\\begin{{center}}\n{table}\n\\end{{center}}\n\n"
 
 
 _LATEX_TEXT = {
@@ -413,7 +432,13 @@ def render_markdown(d: Derivation, sections: Sequence[Section] = ()) -> str:
         "Coordinates: " + ", ".join(f"${latex_name(q.name)}$" for q in d.state.q),
         "",
     ]
-    if s.parameters:
+    if s.parameters and s.units:  # a unit column when the file declares units (issue 7)
+        parts += ["| parameter | value | unit | description |", "|---|---|---|---|"]
+        for p in s.parameters:
+            value = "" if p.value is None else f"{p.value:g}"
+            parts.append(f"| ${latex_name(p.name)}$ | {value} | {p.unit} | {p.description} |")
+        parts.append("")
+    elif s.parameters:
         parts += ["| parameter | value | description |", "|---|---|---|"]
         for p in s.parameters:
             value = "" if p.value is None else f"{p.value:g}"
@@ -491,6 +516,7 @@ def to_json_dict(d: Derivation) -> dict[str, Any]:
         "parameter_values": {p.name: p.value for p in s.parameters if p.value is not None},
         "initial": dict(s.initial),
         "notes": list(d.notes),
+        "units": dict(s.units),
     }
 
 

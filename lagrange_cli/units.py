@@ -453,6 +453,36 @@ def velocity_unit(unit: str, time_unit: str = DEFAULT_TIME_UNIT) -> str:
     return f"{unit}/{time_unit}"
 
 
+def latex_unit(text: str) -> str:
+    r"""LaTeX (math mode) of a unit string: ``m/s^2`` → ``\mathrm{m/s^{2}}``."""
+    out: list[str] = []
+    tokens = [(m.groups(), m.group(0).strip()) for m in _TOKEN.finditer(text)]
+    i = 0
+    while i < len(tokens):
+        (_, name, op, _), raw = tokens[i]
+        if op in ("^", "**"):
+            exponent = []
+            i += 1
+            depth = 0
+            while i < len(tokens):
+                piece = tokens[i][1]
+                exponent.append(piece)
+                depth += piece.count("(") - piece.count(")")
+                i += 1
+                if depth == 0 and piece != "-":
+                    break
+            out.append("^{" + "".join(exponent).removeprefix("(").removesuffix(")") + "}")
+            continue
+        if name is not None and name[:1] in _MICRO and name[1:] in _PREFIXABLE:
+            out.append("\\mu{}" + name[1:])
+        elif op in ("*", "·", "⋅"):
+            out.append("\\,")
+        else:
+            out.append(raw)
+        i += 1
+    return "\\mathrm{" + "".join(out) + "}"
+
+
 def unit_of(text: str) -> Unit:
     """The parsed form of a unit string that was already validated (``system.units`` values)."""
     return parse_unit(text)
@@ -840,14 +870,15 @@ def _constant(node: ast.AST) -> Fraction | None:
 
 
 def _hint(missing: Dimension) -> str:
-    """`` ; missing a factor of length?`` when one simple factor would make a term fit."""
+    """``; missing a factor of length?`` when one simple factor would make a term fit."""
     if missing.dimensionless:
         return ""
-    if _simple(missing):
-        return f"; missing a factor of {_factor(missing)}?"
     extra = DIMENSIONLESS / missing
-    if _simple(extra):
-        return f"; one factor of {_factor(extra)} too many?"
+    for simple in (_single, _named):
+        if simple(missing):
+            return f"; missing a factor of {_factor(missing)}?"
+        if simple(extra):
+            return f"; one factor of {_factor(extra)} too many?"
     return ""
 
 
@@ -859,9 +890,11 @@ def _factor(d: Dimension) -> str:
 _HINT_NAMES = {"velocity", "acceleration", "frequency"}
 
 
-def _simple(d: Dimension) -> bool:
-    """One base dimension to a positive power, or a named combination like velocity."""
+def _single(d: Dimension) -> bool:
+    """One base dimension to a positive integer power: length, time^2."""
     nonzero = [e for e in d.exponents if e]
-    if len(nonzero) == 1 and nonzero[0] > 0 and nonzero[0].denominator == 1:
-        return True
+    return len(nonzero) == 1 and nonzero[0] > 0 and nonzero[0].denominator == 1
+
+
+def _named(d: Dimension) -> bool:
     return d.name in _HINT_NAMES

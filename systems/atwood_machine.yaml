@@ -4,14 +4,14 @@ description: >-
   Two masses joined by an inextensible string over a pulley of radius R, a uniform disc of mass M
   that turns without the string slipping. The coordinate x is how far m1 has descended.
   Expected: x'' = (m1 - m2) g / (m1 + m2 + M/2).
-coordinates: [x]
+coordinates: {x: {unit: m}}
 parameters:
-  m1: {value: 2.0, description: first hanging mass}
-  m2: {value: 1.5, description: second hanging mass}
-  M: {value: 0.5, description: pulley mass}
-  R: {value: 0.1, description: pulley radius}
-  c: {value: 3.0, description: length of the string}
-  g: {value: 9.81, description: gravitational acceleration}
+  m1: {value: 2.0, unit: kg, description: first hanging mass}
+  m2: {value: 1.5, unit: kg, description: second hanging mass}
+  M: {value: 0.5, unit: kg, description: pulley mass}
+  R: {value: 0.1, unit: m, description: pulley radius}
+  c: {value: 3.0, unit: m, description: length of the string}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   y1: -x
   y2: x - (c - pi*R)

@@ -4,13 +4,13 @@ description: >-
   A cart of mass M on a horizontal track carries a uniform pole of mass m and length l, hinged at
   its lower end; theta is the pole's angle from the upward vertical and F a horizontal force
   pushing the cart (zero here: set it to drive the cart).
-coordinates: [x, theta]
+coordinates: {x: {unit: m}, theta: {unit: rad}}
 parameters:
-  M: {value: 1.0, description: cart mass}
-  m: {value: 0.1, description: pole mass}
-  l: {value: 1.0, description: pole length}
-  g: {value: 9.81, description: gravitational acceleration}
-  F: {value: 0, positive: false, description: horizontal force on the cart}
+  M: {value: 1.0, unit: kg, description: cart mass}
+  m: {value: 0.1, unit: kg, description: pole mass}
+  l: {value: 1.0, unit: m, description: pole length}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
+  F: {value: 0, unit: N, positive: false, description: horizontal force on the cart}
 definitions:
   xp: x + l/2*sin(theta)
   yp: l/2*cos(theta)

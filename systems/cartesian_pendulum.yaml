@@ -4,11 +4,11 @@ description: >-
   A simple pendulum described by the bob's Cartesian coordinates x, y and the holonomic
   constraint x^2 + y^2 - l^2 = 0; the multiplier lambda_1 is related to the rod's tension
   (tension = -2 lambda_1 l).
-coordinates: [x, y]
+coordinates: {x: {unit: m}, y: {unit: m}}
 parameters:
-  m: {value: 1.0, description: bob mass}
-  l: {value: 1.0, description: rod length}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: bob mass}
+  l: {value: 1.0, unit: m, description: rod length}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 particles:
   bob: {mass: m, position: [x, y]}
 potential: m*g*y

@@ -6,14 +6,14 @@ description: >-
   mass. Tait-Bryan angles XYZ: swing a about the fixed x axis, swing b about the tilted y
   axis, twist c about the body z axis. Small swings have angular frequencies
   sqrt(M g l / (Ix + M l^2)) and sqrt(M g l / (Iy + M l^2)) (Huygens' compound pendulum).
-coordinates: [a, b, c]
+coordinates: {a: {unit: rad}, b: {unit: rad}, c: {unit: rad}}
 parameters:
-  M: {value: 2.0, description: mass}
-  l: {value: 0.3, description: distance from the joint to the centre of mass}
-  g: {value: 9.81, description: gravitational acceleration}
-  Ix: {value: 0.06, description: moment about the body x axis}
-  Iy: {value: 0.02, description: moment about the body y axis}
-  Iz: {value: 0.04, description: moment about the body z axis}
+  M: {value: 2.0, unit: kg, description: mass}
+  l: {value: 0.3, unit: m, description: distance from the joint to the centre of mass}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
+  Ix: {value: 0.06, unit: kg*m^2, description: moment about the body x axis}
+  Iy: {value: 0.02, unit: kg*m^2, description: moment about the body y axis}
+  Iz: {value: 0.04, unit: kg*m^2, description: moment about the body z axis}
 rigid_bodies:
   plate:
     mass: M

@@ -3,13 +3,13 @@ title: Double pendulum (point masses)
 description: >-
   Two point masses on massless rigid rods, the second hanging from the first; angles theta1 and
   theta2 are measured from the downward vertical.
-coordinates: [theta1, theta2]
+coordinates: {theta1: {unit: rad}, theta2: {unit: rad}}
 parameters:
-  m1: {value: 1.0, description: upper mass}
-  m2: {value: 1.0, description: lower mass}
-  l1: {value: 1.0, description: upper rod length}
-  l2: {value: 1.0, description: lower rod length}
-  g: {value: 9.81, description: gravitational acceleration}
+  m1: {value: 1.0, unit: kg, description: upper mass}
+  m2: {value: 1.0, unit: kg, description: lower mass}
+  l1: {value: 1.0, unit: m, description: upper rod length}
+  l2: {value: 1.0, unit: m, description: lower rod length}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   x1: l1*sin(theta1)
   y1: -l1*cos(theta1)

@@ -4,13 +4,13 @@ description: >-
   Two uniform rods (a compound double pendulum): the first of mass m1 and length a1 hinged at the
   pivot, the second of mass m2 and length a2 hinged at the end of the first. Angles from the
   downward vertical; each rod has inertia m a^2/12 about its centre.
-coordinates: [theta1, theta2]
+coordinates: {theta1: {unit: rad}, theta2: {unit: rad}}
 parameters:
-  m1: {value: 1.0, description: mass of the upper rod}
-  m2: {value: 0.8, description: mass of the lower rod}
-  a1: {value: 1.0, description: length of the upper rod}
-  a2: {value: 0.7, description: length of the lower rod}
-  g: {value: 9.81, description: gravitational acceleration}
+  m1: {value: 1.0, unit: kg, description: mass of the upper rod}
+  m2: {value: 0.8, unit: kg, description: mass of the lower rod}
+  a1: {value: 1.0, unit: m, description: length of the upper rod}
+  a2: {value: 0.7, unit: m, description: length of the lower rod}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   x1: a1/2*sin(theta1)
   y1: -a1/2*cos(theta1)

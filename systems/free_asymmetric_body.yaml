@@ -8,12 +8,12 @@ description: >-
   I1 w1' = (I2 - I3) w2 w3 and cyclic, in disguise. The initial spin is about the
   intermediate axis (body y, along the fixed Z axis), slightly perturbed: simulate it and
   watch the spin flip over and back (the intermediate-axis, or tennis-racket, instability).
-coordinates: [phi, theta, psi]
+coordinates: {phi: {unit: rad}, theta: {unit: rad}, psi: {unit: rad}}
 parameters:
-  M: {value: 1.0, description: mass}
-  I1: {value: 1.0, description: smallest principal moment (body x)}
-  I2: {value: 2.0, description: intermediate principal moment (body y)}
-  I3: {value: 3.0, description: largest principal moment (body z)}
+  M: {value: 1.0, unit: kg, description: mass}
+  I1: {value: 1.0, unit: kg*m^2, description: smallest principal moment (body x)}
+  I2: {value: 2.0, unit: kg*m^2, description: intermediate principal moment (body y)}
+  I3: {value: 3.0, unit: kg*m^2, description: largest principal moment (body z)}
 rigid_bodies:
   book:
     mass: M

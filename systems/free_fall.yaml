@@ -3,10 +3,10 @@ title: Free fall
 description: >-
   A single particle of mass m moving freely in a vertical plane under gravity; the first example
   of the blog post. Expected: x'' = 0 and y'' = -g.
-coordinates: [x, y]
+coordinates: {x: {unit: m}, y: {unit: m}}
 parameters:
-  m: {value: 1.0, description: particle mass}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: particle mass}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 particles:
   ball: {mass: m, position: [x, y]}
 potential: m*g*y

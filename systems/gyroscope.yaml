@@ -5,12 +5,12 @@ description: >-
   fixed pivot. Tait-Bryan angles ZYX: precession a about the vertical, dip b of the axle below
   the horizontal, spin c about the axle (body x). With the axle horizontal (b = 0) the disc
   precesses steadily at a' = M g l / (I_s c') with I_s = M r^2/2, exactly, without dipping.
-coordinates: [a, b, c]
+coordinates: {a: {unit: rad}, b: {unit: rad}, c: {unit: rad}}
 parameters:
-  M: {value: 0.5, description: disc mass}
-  r: {value: 0.1, description: disc radius}
-  l: {value: 0.15, description: distance from the pivot to the disc centre}
-  g: {value: 9.81, description: gravitational acceleration}
+  M: {value: 0.5, unit: kg, description: disc mass}
+  r: {value: 0.1, unit: m, description: disc radius}
+  l: {value: 0.15, unit: m, description: distance from the pivot to the disc centre}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 rigid_bodies:
   disc:
     mass: M

@@ -4,11 +4,11 @@ description: >-
   A particle slides without friction on the inside of a cone with its apex down and its axis
   vertical, half-angle alpha. r is the distance from the apex along the surface and phi the
   azimuth. Expected: r'' = r phi'^2 sin(alpha)^2 - g cos(alpha).
-coordinates: [r, phi]
+coordinates: {r: {unit: m}, phi: {unit: rad}}
 parameters:
-  m: {value: 1.0, description: particle mass}
-  alpha: {value: 0.5, description: half-angle of the cone}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: particle mass}
+  alpha: {value: 0.5, unit: rad, description: half-angle of the cone}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   rho: r*sin(alpha)
   x: rho*cos(phi)

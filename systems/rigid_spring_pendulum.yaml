@@ -6,14 +6,14 @@ description: >-
   length l0 and stiffness k continues it in a straight line (a telescopic sleeve) to a bob of mass
   m. Coordinates: the angle theta from the downward vertical and the extension s of the spring,
   so the bob is at distance a + l0 + s from the pivot.
-coordinates: [theta, s]
+coordinates: {theta: {unit: rad}, s: {unit: m}}
 parameters:
-  m: {value: 1.0, description: bob mass}
-  M: {value: 0.5, description: rod mass}
-  a: {value: 0.6, description: length of the rigid rod}
-  l0: {value: 0.4, description: natural length of the spring}
-  k: {value: 60.0, description: spring stiffness}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: bob mass}
+  M: {value: 0.5, unit: kg, description: rod mass}
+  a: {value: 0.6, unit: m, description: length of the rigid rod}
+  l0: {value: 0.4, unit: m, description: natural length of the spring}
+  k: {value: 60.0, unit: N/m, description: spring stiffness}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   r: a + l0 + s
   x: r*sin(theta)

@@ -4,12 +4,12 @@ description: >-
   A uniform disc of mass m and radius R rolls without slipping down a plane inclined at angle
   alpha. s is the distance travelled along the slope; the rolling constraint is eliminated by
   hand, the disc having turned by s/R. Expected: s'' = (2/3) g sin(alpha).
-coordinates: [s]
+coordinates: {s: {unit: m}}
 parameters:
-  m: {value: 1.0, description: disc mass}
-  R: {value: 0.2, description: disc radius}
-  alpha: {value: 0.3, description: inclination of the plane}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: disc mass}
+  R: {value: 0.2, unit: m, description: disc radius}
+  alpha: {value: 0.3, unit: rad, description: inclination of the plane}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   x: s*cos(alpha)
   y: -s*sin(alpha)

@@ -4,12 +4,12 @@ description: >-
   The rolling disc again, but with the distance s and the rotation angle phi as two coordinates
   and the rolling condition s - R phi = 0 as a holonomic constraint; the multiplier lambda_1 is
   the friction force at the contact. Expected: s'' = (2/3) g sin(alpha), phi'' = s''/R.
-coordinates: [s, phi]
+coordinates: {s: {unit: m}, phi: {unit: rad}}
 parameters:
-  m: {value: 1.0, description: disc mass}
-  R: {value: 0.2, description: disc radius}
-  alpha: {value: 0.3, description: inclination of the plane}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: disc mass}
+  R: {value: 0.2, unit: m, description: disc radius}
+  alpha: {value: 0.3, unit: rad, description: inclination of the plane}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   x: s*cos(alpha)
   y: -s*sin(alpha)

@@ -3,11 +3,11 @@ title: Simple pendulum
 description: >-
   A point mass m on a massless rigid rod of length l, angle theta from the downward vertical.
   Expected: theta'' = -(g/l) sin(theta).
-coordinates: [theta]
+coordinates: {theta: {unit: rad}}
 parameters:
-  m: {value: 1.0, description: bob mass}
-  l: {value: 1.0, description: rod length}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: bob mass}
+  l: {value: 1.0, unit: m, description: rod length}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   x: l*sin(theta)
   y: -l*cos(theta)

@@ -4,11 +4,11 @@ description: >-
   A point mass on a massless rod of length l free to swing in three dimensions: polar angle theta
   from the downward vertical and azimuth phi. The mass matrix is singular at theta = 0, where
   phi is undefined.
-coordinates: [theta, phi]
+coordinates: {theta: {unit: rad}, phi: {unit: rad}}
 parameters:
-  m: {value: 1.0, description: bob mass}
-  l: {value: 1.0, description: rod length}
-  g: {value: 9.81, description: gravitational acceleration}
+  m: {value: 1.0, unit: kg, description: bob mass}
+  l: {value: 1.0, unit: m, description: rod length}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 definitions:
   x: l*sin(theta)*cos(phi)
   y: l*sin(theta)*sin(phi)

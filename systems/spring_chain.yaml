@@ -3,15 +3,15 @@ title: Chain of three masses and four springs
 description: >-
   Three masses on a line joined by springs to each other and to two fixed walls; x1, x2, x3 are
   the displacements from equilibrium. Expected: m1 x1'' = -k1 x1 + k2 (x2 - x1), and so on.
-coordinates: [x1, x2, x3]
+coordinates: {x1: {unit: m}, x2: {unit: m}, x3: {unit: m}}
 parameters:
-  m1: {value: 1.0, description: first mass}
-  m2: {value: 2.0, description: second mass}
-  m3: {value: 1.0, description: third mass}
-  k1: {value: 10.0, description: spring between the left wall and the first mass}
-  k2: {value: 20.0, description: spring between the first and second masses}
-  k3: {value: 20.0, description: spring between the second and third masses}
-  k4: {value: 10.0, description: spring between the third mass and the right wall}
+  m1: {value: 1.0, unit: kg, description: first mass}
+  m2: {value: 2.0, unit: kg, description: second mass}
+  m3: {value: 1.0, unit: kg, description: third mass}
+  k1: {value: 10.0, unit: N/m, description: spring between the left wall and the first mass}
+  k2: {value: 20.0, unit: N/m, description: spring between the first and second masses}
+  k3: {value: 20.0, unit: N/m, description: spring between the second and third masses}
+  k4: {value: 10.0, unit: N/m, description: spring between the third mass and the right wall}
 particles:
   first: {mass: m1, position: [x1]}
   second: {mass: m2, position: [x2]}

@@ -3,11 +3,11 @@ title: Two free particles in gravity
 description: >-
   Two independent particles in a vertical plane under gravity, the two-particle Lagrangian of the
   blog post (with T kinetic and U potential). Each falls freely: x_i'' = 0 and y_i'' = -g.
-coordinates: [x1, y1, x2, y2]
+coordinates: {x1: {unit: m}, y1: {unit: m}, x2: {unit: m}, y2: {unit: m}}
 parameters:
-  m1: {value: 1.0, description: mass of the first particle}
-  m2: {value: 2.0, description: mass of the second particle}
-  g: {value: 9.81, description: gravitational acceleration}
+  m1: {value: 1.0, unit: kg, description: mass of the first particle}
+  m2: {value: 2.0, unit: kg, description: mass of the second particle}
+  g: {value: 9.81, unit: m/s^2, description: gravitational acceleration}
 particles:
   first: {mass: m1, position: [x1, y1]}
   second: {mass: m2, position: [x2, y2]}

@@ -14,6 +14,7 @@ the accelerations. :func:`transcript` computes the steps (pure: a derivation in,
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, TypeAlias
@@ -66,6 +67,7 @@ class Step:
     rows: tuple[Row, ...]
     coordinate: str | None = None
     note: str = ""
+    latex_note: str = ""  # the note in LaTeX, where plain text would lose its symbols
 
 
 def _name(name: str) -> Label:
@@ -131,7 +133,23 @@ def transcript(d: Derivation) -> tuple[Step, ...]:
             if any(b.rotation is not None for b in system.bodies)
             else ""
         )
-        steps.append(Step("positions", "Positions and velocities", tuple(positions), note=note))
+        latex_note = (
+            ""
+            if not note
+            else (
+                "$\\boldsymbol{\\omega}$ of a 3-D body is in body axes, from"
+                " $\\tilde{\\omega} = R^{\\mathsf{T}} \\dot{R}$"
+            )
+        )
+        steps.append(
+            Step(
+                "positions",
+                "Positions and velocities",
+                tuple(positions),
+                note=note,
+                latex_note=latex_note,
+            )
+        )
     if system.kinetic != 0:
         energies.append(Row(Label("T_extra", "T_{\\mathrm{extra}}", "T_extra"), system.kinetic))
         body_energy.append(system.kinetic)
@@ -224,7 +242,12 @@ def transcript(d: Derivation) -> tuple[Step, ...]:
         note = f"accelerations not solved ({d.solve_status}): M·q̈ = F" + (
             " + Aᵀ·λ" if d.multipliers else ""
         )
-        steps.append(Step("mass_matrix", "Mass-matrix form", tuple(rows), note=note))
+        latex_note = f"accelerations not solved ({d.solve_status}): $M \\ddot{{q}} = F" + (
+            " + A^{\\mathsf{T}} \\lambda$" if d.multipliers else "$"
+        )
+        steps.append(
+            Step("mass_matrix", "Mass-matrix form", tuple(rows), note=note, latex_note=latex_note)
+        )
     return tuple(steps)
 
 
@@ -265,6 +288,65 @@ def _latex_row(row: Row) -> str:
     if not isinstance(row.lhs, Label):
         return f"{latex_sum(row.lhs, row.leading)} &= 0"
     return f"{row.lhs.latex} &= {_latex_value(row.value, row.leading)}"
+
+
+#: Visible characters of mathematics on a line of the standalone document (A4, 2 cm margins).
+LINE_WIDTH = 80
+
+
+def _broken_row(row: Row) -> str:
+    """A row of an ``align*``, its long sums broken before a top-level + or − (LaTeX does not
+    break displayed equations by itself); an equation ``expr = 0`` starts at the ``&``."""
+    if not isinstance(row.lhs, Label):
+        rows = _break(f"{latex_sum(row.lhs, row.leading)} = 0", LINE_WIDTH)
+        return "& " + " \\\\\n  &\\quad ".join(rows)
+    lhs = row.lhs.latex
+    rows = _break(_latex_value(row.value, row.leading), LINE_WIDTH - _visible(lhs))
+    return f"{lhs} &= " + " \\\\\n  &\\quad ".join(rows)
+
+
+def _break(latex: str, width: int) -> list[str]:
+    """``latex`` cut into lines of about ``width`` visible characters, at top-level + and −."""
+    if _visible(latex) <= width:
+        return [latex]
+    pieces: list[str] = []
+    depth = 0
+    start = 0
+    i = 0
+    while i < len(latex):
+        if latex.startswith("\\left", i):
+            depth += 1
+            i += 5
+            continue
+        if latex.startswith("\\right", i):
+            depth -= 1
+            i += 6
+            continue
+        char = latex[i]
+        if char == "{":
+            depth += 1
+        elif char == "}":
+            depth -= 1
+        elif depth == 0 and latex.startswith((" + ", " - "), i) and i > start:
+            pieces.append(latex[start:i])
+            start = i + 1
+        i += 1
+    pieces.append(latex[start:])
+    lines: list[str] = []
+    for piece in pieces:
+        if lines and _visible(lines[-1] + piece) <= width:
+            lines[-1] += " " + piece
+        else:
+            lines.append(piece)
+    return lines
+
+
+def _visible(latex: str) -> int:
+    """A rough count of the characters ``latex`` shows (commands as one letter, braces none)."""
+    text = re.sub(r"\\(left|right|dot|ddot|mathrm|mathbf|boldsymbol|quad|[,;!])", "", latex)
+    text = re.sub(r"\\(sin|cos|tan|log|exp)", "sin", text)
+    text = re.sub(r"\\[A-Za-z]+", "x", text)
+    return len(re.sub(r"[{}_^\s]", "", text))
 
 
 def _json_value(value: Value) -> Any:
@@ -342,9 +424,9 @@ def render_latex_steps(
     parts = []
     for number, step in enumerate(steps, 1):
         parts.append(f"\\subsection*{{{number}. {latex_text(step.title)}}}\n")
-        parts.append(_align([_latex_row(row) for row in step.rows]))
+        parts.append(_align([_broken_row(row) for row in step.rows]))
         if step.note:
-            parts.append(f"({latex_text(step.note)})\n")
+            parts.append(f"({step.latex_note or latex_text(step.note)})\n")
         parts.append("\n")
     for section in sections:
         parts.append(f"\\subsection*{{{latex_text(section.title)}}}\n")
@@ -393,10 +475,18 @@ def render_markdown_steps(d: Derivation, steps: Sequence[Step], sections: Sequen
 
 
 def render_steps(
-    d: Derivation, fmt: str, *, standalone: bool = False, sections: Sequence[Section] = ()
+    d: Derivation,
+    fmt: str,
+    *,
+    standalone: bool = False,
+    sections: Sequence[Section] = (),
+    steps: Sequence[Step] | None = None,
 ) -> str:
-    """The transcript of ``d`` in ``fmt``; JSON is the derivation's JSON plus a ``steps`` key."""
-    steps = transcript(d)
+    """The transcript of ``d`` in ``fmt``; JSON is the derivation's JSON plus a ``steps`` key.
+
+    ``steps`` is :func:`transcript` of ``d``, computed here if not given.
+    """
+    steps = transcript(d) if steps is None else steps
     if fmt == "text":
         return render_text_steps(d, steps, sections)
     if fmt == "latex":

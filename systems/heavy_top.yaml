@@ -4,7 +4,7 @@ description: >-
   A symmetric top of mass M spinning with its tip fixed at the origin, its centre of mass a
   distance l up the symmetry axis. Euler angles ZXZ: precession phi, nutation theta, spin psi.
   Inertia about the centre of mass I1 = I2 and I3. phi and psi are cyclic: p_phi and p_psi
-  are conserved, and so is the energy. Expected (Goldstein §5.7): T = (I1 + M l^2)/2
+  are conserved, and so is the energy. Expected (Goldstein, section 5.7): T = (I1 + M l^2)/2
   (theta'^2 + phi'^2 sin^2 theta) + I3/2 (psi' + phi' cos theta)^2, U = M g l cos theta.
 coordinates: {phi: {unit: rad}, theta: {unit: rad}, psi: {unit: rad}}
 parameters:

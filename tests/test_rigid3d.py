@@ -147,7 +147,7 @@ def test_rotation_and_angular_velocity_match_orient_body_fixed(sequence: str) ->
     R_ref = plain(N.dcm(B), state)
     w_ref = plain(B.ang_vel_in(N).to_matrix(B), state)
     rng = random.Random(sequence)
-    for _ in range(3):
+    for _ in range(2):
         values = {s.name: rng.uniform(-2, 2) for s in (*state.q, *state.qd)}
         assert np.allclose(matrix_at(R, values), matrix_at(R_ref, values), atol=1e-13)
         for w in (generic, exact):

@@ -178,7 +178,10 @@ def page(
     script = "\n".join([rhs, positions, energy])
     text = _TEMPLATE.replace("@@TITLE@@", html.escape(system.title or system.name))
     text = text.replace("/*@@CONFIG@@*/", _script_json(config))
-    return text.replace("/*@@GENERATED@@*/", script.replace("</", "<\\/"))
+    # User text reaches the script only in comments; keep it from ending or re-opening a script.
+    for bad, good in (("</", "<\\/"), ("<!--", "<\\!--"), ("<script", "<\\script")):
+        script = script.replace(bad, good)
+    return text.replace("/*@@GENERATED@@*/", script)
 
 
 def _number_or_one(expr: sp.Expr, values: dict[str, float], system: System) -> float:

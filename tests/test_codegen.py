@@ -285,6 +285,26 @@ def test_header_documents_state_order_and_cse_is_applied() -> None:
     assert "cse0 = " in text  # the two accelerations share subexpressions
 
 
+def test_user_text_cannot_escape_the_header_comment(tmp_path: Path) -> None:
+    system = parse_system(
+        'title: "evil */ \\"\\"\\" \\\\x\\n  oops = 1"\ncoordinates: [x]\n'
+        "parameters: {m: {value: 1, description: 'a\\n\\nraise SystemExit'}}\n"
+        "particles: {p: {mass: m, position: [x]}}\ninitial: {x: 0}\n",
+        "evil.yaml",
+    )
+    assert "*/" in system.title and '"""' in system.title and "\n" in system.title
+    d = derive(system)
+    module = load_python(generate(d, "python"), tmp_path / "evil.py")
+    assert module.rhs(0.0, [0.0, 0.0], module.default_parameters()) == [0.0, 0.0]
+    assert "oops" not in vars(module)
+    c_text = generate(d, "c")
+    header, rest = c_text.split("*/", 1)  # the header comment ends where ours does
+    assert "oops" in header and "#include <math.h>" in rest
+    for language in ("js", "octave", "julia"):
+        for line in generate(d, language).splitlines():
+            assert "oops" not in line or line.lstrip().startswith(("//", "%", "#"))
+
+
 # -- the command line ----------------------------------------------------------------------------
 def invoke(*args: str) -> tuple[int, str, str]:
     result = CliRunner().invoke(main, list(args))

@@ -413,7 +413,8 @@ class _Builder:
         assert orientation is not None
         what = f"orientation of '{label}'"
         sequence: tuple[str, tuple[sp.Expr, ...]] | None = None
-        components = [self.expr(c, f"inertia of '{label}'", velocities=False)
+        inertia = f"inertia of '{label}'"
+        components = [self.constant(self.expr(c, inertia, velocities=False), c, inertia)
                       for c in spec.inertia_components]  # fmt: skip
         if orientation.matrix:
             cells = [[self.expr(c, what, velocities=False) for c in row]

@@ -540,6 +540,11 @@ INVALID = [
         "f.yaml:7:19: error: unknown key of orientation 'sequense' (did you mean 'sequence'?)",
     ),
     (
+        "    orientation: {sequence: ZXZ, angles: [a, b, c]}\n    inertia: [I1, I2*a, I3]\n",
+        "f.yaml:8:19: error: inertia of 'body' must be constant (numbers and parameters), but it"
+        " depends on a",
+    ),
+    (
         "    orientation: ZXZ\n    inertia: [I1, I2, I3]\n",
         "f.yaml:7:18: error: expected a mapping {sequence, angles} or {matrix}, got text",
     ),

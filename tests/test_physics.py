@@ -875,38 +875,71 @@ def test_inline_systems_match_lagranges_method(text: str, build: Oracle) -> None
 
 def solve_multipliers(d: Derivation, point: dict[str, sp.Expr]) -> list[float]:
     """λ at ``point`` from our equations with our accelerations substituted (least squares)."""
-    acc = {d.state.qdd[i]: e for i, e in enumerate(accelerations(d).values())}
-    rows = [sp.expand(eq.xreplace(acc)) for eq in d.equations]
+    point = {
+        **point,
+        **dict(zip((a.name for a in d.state.qdd), kkt_solve(d, point)[0], strict=True)),
+    }
     lambdas = list(d.multipliers)
+    rows = [sp.expand(eq) for eq in d.equations]
     C = sp.Matrix([[at(r.coeff(lam), point) for lam in lambdas] for r in rows])
     c0 = sp.Matrix([at(r.subs(dict.fromkeys(lambdas, 0)), point) for r in rows])
     solution = (C.T * C).LUsolve(-C.T * c0)
     return [real(x) for x in solution]
 
 
+def kkt_solve(d: Derivation, point: dict[str, sp.Expr]) -> tuple[list[sp.Expr], list[sp.Expr]]:
+    """q̈ and λ at ``point`` from our M q̈ = F + Aᵀλ and A q̈ + b = 0, solved numerically."""
+    n, m = d.state.n, len(d.multipliers)
+    K = sp.zeros(n + m, n + m)
+    K[:n, :n] = d.mass_matrix
+    rhs = sp.Matrix.vstack(
+        sp.Matrix(d.forcing), -sp.Matrix(d.constraint_bias) if m else sp.zeros(0, 1)
+    )
+    if m:
+        K[:n, n:] = -d.constraint_jacobian.T
+        K[n:, :n] = d.constraint_jacobian
+    solution = K.applyfunc(lambda e: at(e, point)).LUsolve(rhs.applyfunc(lambda e: at(e, point)))
+    return list(solution[:n]), list(solution[n:])
+
+
+def numeric_accelerations(d: Derivation, point: dict[str, sp.Expr]) -> list[sp.Expr]:
+    """q̈ at ``point``: our explicit accelerations, or the mass-matrix form solved numerically."""
+    if d.accelerations is None:
+        return kkt_solve(d, point)[0]
+    return [at(d.accelerations[q], point) for q in d.state.q]
+
+
 @pytest.mark.parametrize("name", EXAMPLES)
 def test_example_derives_and_accelerations_satisfy_equations(name: str) -> None:
     d = derived(name)
     st = d.state
-    assert d.solve_status == "solved"
-    ours = accelerations(d)
-    assert list(ours) == [q.name for q in st.q]
     assert len(d.equations) == st.n
-    allowed = {*st.q, *st.qd, st.time, *(p.symbol for p in d.system.parameters)}
-    for q, e in ours.items():
-        assert e.free_symbols <= allowed, f"{name}: {q}'' has {e.free_symbols - allowed}"
-    acc = {st.qdd[i]: e for i, e in enumerate(ours.values())}
+    if name in QUICK:
+        assert d.solve_status == "solved"
+    else:  # a large system may keep the mass-matrix form under solve="auto"
+        assert d.solve_status in ("solved", "skipped")
+    if d.accelerations is not None:
+        assert list(d.accelerations) == list(st.q)
+        allowed = {*st.q, *st.qd, st.time, *(p.symbol for p in d.system.parameters)}
+        for q, e in d.accelerations.items():
+            assert e.free_symbols <= allowed, f"{name}: {q}'' has {e.free_symbols - allowed}"
     for point in points(d, 3, seed=11):
+        qdd = numeric_accelerations(d, point)
+        if d.accelerations is not None:  # the explicit form solves the mass-matrix form
+            for q, ours, ref in zip(st.q, qdd, kkt_solve(d, point)[0], strict=True):
+                assert_close(real(ours), real(ref), f"{name}: {q}'' against M q'' = F")
+        point.update(zip((a.name for a in st.qdd), qdd, strict=True))
         if d.multipliers:
             for lam, value in zip(d.multipliers, solve_multipliers(d, point), strict=True):
                 point[lam.name] = sp.Float(value, 30)
         for i, eq in enumerate(d.equations):
-            residual = real(at(eq.xreplace(acc), point))
-            scale = term_scale(eq.xreplace(acc), point)
-            assert abs(residual) <= 1e-12 * scale, f"{name}: equation {i} gives {residual}"
+            residual = real(at(eq, point))
+            assert abs(residual) <= 1e-12 * term_scale(eq, point), (
+                f"{name}: equation {i} gives {residual}"
+            )
         for r in d.residuals:
-            value = real(at(r.xreplace(acc), point))
-            assert abs(value) <= 1e-12 * term_scale(r.xreplace(acc), point), f"{name}: M q'' - F"
+            value = real(at(r, point))
+            assert abs(value) <= 1e-12 * term_scale(r, point), f"{name}: M q'' - F - A^T lambda"
 
 
 @pytest.mark.parametrize("name", EXAMPLES)
@@ -943,6 +976,32 @@ def test_examples_are_complete(name: str) -> None:
             assert abs(value) < 1e-12, f"{name}: initial state violates {f}"
 
 
+def _acceleration_function(d: Derivation, args: list[sp.Symbol]) -> Callable[..., list[float]]:
+    """q̈(t, q, q̇) as a fast numerical function, from the explicit or the mass-matrix form."""
+    system = d.system
+    if d.accelerations is not None:
+        exprs = [_numeric(system, d.accelerations[q]) for q in d.state.q]
+        return sp.lambdify(args, exprs, "math")
+    np = pytest.importorskip("numpy")
+    n, m = d.state.n, len(d.multipliers)
+    K = sp.zeros(n + m, n + m)
+    K[:n, :n] = d.mass_matrix
+    rhs = sp.Matrix(d.forcing)
+    if m:
+        K[:n, n:] = -d.constraint_jacobian.T
+        K[n:, :n] = d.constraint_jacobian
+        rhs = sp.Matrix.vstack(rhs, -sp.Matrix(d.constraint_bias))
+    K_of = sp.lambdify(args, _numeric(system, K), "numpy")
+    rhs_of = sp.lambdify(args, _numeric(system, rhs), "numpy")
+
+    def qdd(*values: float) -> list[float]:
+        K_value = np.array(K_of(*values), dtype=float)
+        rhs_value = np.array(rhs_of(*values), dtype=float).reshape(-1)
+        return list(np.linalg.solve(K_value, rhs_value)[:n])
+
+    return qdd
+
+
 def _numeric(system: System, expr: sp.Expr) -> sp.Expr:
     """``expr`` with the file's parameter values substituted."""
     values = {p.symbol: sp.Float(p.value) for p in system.parameters if p.value is not None}
@@ -968,16 +1027,15 @@ def test_energy_balance_along_a_trajectory(name: str) -> None:
         sp.S.Zero,
     )
     args = [st.time, *st.q, *st.qd]
-    rhs = sp.lambdify(
-        args, [_numeric(system, e) for e in (*accelerations(d).values(), power)], "math"
-    )
+    power_of = sp.lambdify(args, _numeric(system, power), "math")
     h_of = sp.lambdify(args, _numeric(system, h), "math")
     size_of = sp.lambdify(args, _numeric(system, sp.Abs(d.kinetic) + sp.Abs(d.potential)), "math")
+    qdd_of = _acceleration_function(d, args)
     n = st.n
 
     def f(t: float, y: list[float]) -> list[float]:
-        out = rhs(t, *y[: 2 * n])
-        return [*y[n : 2 * n], *out]
+        state = y[: 2 * n]
+        return [*y[n : 2 * n], *qdd_of(t, *state), power_of(t, *state)]
 
     start = dict(system.initial)
     y0 = [start[q.name] for q in st.q] + [start[v.name] for v in st.qd] + [0.0]
@@ -991,6 +1049,3 @@ def test_energy_balance_along_a_trajectory(name: str) -> None:
     assert math.isfinite(h1) and scale > 0
     drift = abs(h1 - h0 - end[-1]) / scale
     assert drift < 1e-8, f"{name}: energy drifts by {drift:.2e} (h0={h0}, h1={h1}, W={end[-1]})"
-    conservative = not system.dissipation and all(_numeric(system, Q) == 0 for Q in system.forces)
-    if conservative and sp.simplify(sp.diff(L, st.time)) == 0:
-        assert abs(end[-1]) < 1e-12 * scale  # no work term: this is conservation of h

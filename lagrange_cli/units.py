@@ -684,71 +684,96 @@ class _Walk:
 
     def top(self, what: str, expected: Dimension | None) -> Dimension | None:
         node = self.parsed.tree
-        terms = list(_terms(node))
-        if expected is None:
-            return self.sum(node, terms, what)
-        for term in terms:
-            dim = self.visit(term)
-            if dim is None or dim == expected or _is_zero(term):
-                continue
-            text, location = self.parsed.term(term)
-            self.checker.report(
-                location,
-                f"term '{text}' of {what} has dimension {dim.describe()};"
-                f" expected {expected.expected()}{_hint(expected / dim)}",
-            )
-        return expected
+        return self.sum(node, list(_terms(node)), what, expected)
 
-    def sum(self, node: ast.AST, terms: list[ast.expr], what: str | None) -> Dimension | None:
-        """All ``terms`` of the sum ``node`` must share one dimension: report those that don't."""
-        dims = [self.visit(t) for t in terms]
-        if len(terms) == 1:
-            return dims[0]
+    def sum(
+        self,
+        node: ast.AST,
+        terms: list[ast.expr],
+        what: str | None,
+        expected: Dimension | None = None,
+        hint: Dimension | None = None,
+    ) -> Dimension | None:
+        """All ``terms`` of the sum ``node`` must share one dimension: report those that don't.
+
+        ``expected`` (a whole energy, force, ...) is what every term must have. ``hint`` is what
+        the sum should have for the product around it to fit: when the terms disagree, it says
+        which of them are wrong, rather than a majority vote.
+        """
+        dims = [self.visit(t, expected or hint) for t in terms]
         pairs = zip(terms, dims, strict=True)
         known = [(t, d) for t, d in pairs if d is not None and not _is_zero(t)]
-        if not known:
+        if expected is None and len(terms) == 1:
+            return dims[0]
+        if expected is None and not known:
             return None
         counts = Counter(d for _, d in known)
-        reference = max(counts, key=lambda d: (counts[d], -[k for _, k in known].index(d)))
-        if len(counts) == 1:
+        if expected is not None:
+            reference = expected
+        elif hint is not None and hint in counts and len(counts) > 1:
+            reference = hint
+        else:
+            reference = max(counts, key=lambda d: (counts[d], -[k for _, k in known].index(d)))
+        if len(counts) == 1 and reference in counts:
             return reference
         whole, _ = self.parsed.term(node)
         where = what if what is not None else f"the sum '{whole}'"
         for term, dim in known:
             if dim == reference:
                 continue
+            if expected is not None or reference == hint:
+                tail = f"expected {reference.expected()}"
+            elif len(counts) == 2:
+                tail = f"the other terms have {reference.expected()}"
+            else:
+                tail = f"most terms have {reference.expected()}"
             text, location = self.parsed.term(term)
             self.checker.report(
                 location,
                 f"term '{text}' of {where} has dimension {dim.describe()};"
-                f" the other terms have {reference.expected()}{_hint(reference / dim)}",
+                f" {tail}{_hint(reference, dim)}",
             )
         return reference
 
-    def visit(self, node: ast.AST) -> Dimension | None:
+    def visit(self, node: ast.AST, hint: Dimension | None = None) -> Dimension | None:
+        """The dimension of ``node`` (None: unknown); ``hint``: what it should be, if known."""
         if isinstance(node, ast.Constant):
             return DIMENSIONLESS
         if isinstance(node, ast.Name):
             return self.dims.get(node.id)
         if isinstance(node, ast.UnaryOp):
-            return self.visit(node.operand)
+            return self.visit(node.operand, hint)
         if isinstance(node, ast.BinOp):
             op = node.op
             if isinstance(op, ast.Add | ast.Sub):
-                return self.sum(node, list(_terms(node)), None)
+                return self.sum(node, list(_terms(node)), None, hint=hint)
             if isinstance(op, ast.Pow):
                 return self.power(node)
-            left, right = self.visit(node.left), self.visit(node.right)
-            if left is None or right is None:
-                return None
-            if isinstance(op, ast.Mult):
-                return left * right
-            if isinstance(op, ast.Div):
-                return left / right
+            if isinstance(op, ast.Mult | ast.Div):
+                return self.product(node, hint)
             return None
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
             return self.call(node, node.func.id)
         return None
+
+    def product(self, node: ast.BinOp, hint: Dimension | None) -> Dimension | None:
+        """``a*b`` or ``a/b``; the side holding a sum learns what it should be from the other."""
+        divide = isinstance(node.op, ast.Div)
+        left: Dimension | None
+        right: Dimension | None
+        if hint is not None and _has_sum(node.right) and not _has_sum(node.left):
+            left = self.visit(node.left)
+            inner = None if left is None else (left / hint if divide else hint / left)
+            right = self.visit(node.right, inner)
+        elif hint is not None and _has_sum(node.left) and not _has_sum(node.right):
+            right = self.visit(node.right)
+            inner = None if right is None else (hint * right if divide else hint / right)
+            left = self.visit(node.left, inner)
+        else:
+            left, right = self.visit(node.left), self.visit(node.right)
+        if left is None or right is None:
+            return None
+        return left / right if divide else left * right
 
     def power(self, node: ast.BinOp) -> Dimension | None:
         base = self.visit(node.left)
@@ -793,7 +818,7 @@ class _Walk:
                     args[0],
                     f"argument '{text}' of {name} has dimension {dim.describe()}; expected"
                     " dimensionless (an angle in rad or deg, or a ratio)"
-                    + _hint(DIMENSIONLESS / dim),
+                    + _hint(DIMENSIONLESS, dim),
                 )
             return DIMENSIONLESS
         if name == "atan2" and len(args) == 2:
@@ -837,6 +862,18 @@ def _terms(node: ast.expr) -> Iterator[ast.expr]:
         yield node
 
 
+def _has_sum(node: ast.AST) -> bool:
+    """Whether a sum is a factor of ``node`` (``(a + b)/2``, ``-k*(x - y)``)."""
+    if isinstance(node, ast.UnaryOp):
+        return _has_sum(node.operand)
+    if isinstance(node, ast.BinOp):
+        if isinstance(node.op, ast.Add | ast.Sub):
+            return True
+        if isinstance(node.op, ast.Mult | ast.Div):
+            return _has_sum(node.left) or _has_sum(node.right)
+    return False
+
+
 def _is_zero(node: ast.AST) -> bool:
     """A literal 0 fits a sum of any dimension."""
     while isinstance(node, ast.UnaryOp):
@@ -869,8 +906,13 @@ def _constant(node: ast.AST) -> Fraction | None:
     return None
 
 
-def _hint(missing: Dimension) -> str:
-    """``; missing a factor of length?`` when one simple factor would make a term fit."""
+def _hint(expected: Dimension, actual: Dimension) -> str:
+    """``; missing a factor of length?`` when one simple factor would make ``actual`` fit.
+
+    "One factor of X too many" only where ``actual`` has an X to lose; otherwise the missing
+    factor is named as it is, ``1/time^2``.
+    """
+    missing = expected / actual
     if missing.dimensionless:
         return ""
     extra = DIMENSIONLESS / missing
@@ -878,7 +920,11 @@ def _hint(missing: Dimension) -> str:
         if simple(missing):
             return f"; missing a factor of {_factor(missing)}?"
         if simple(extra):
-            return f"; one factor of {_factor(extra)} too many?"
+            if all(
+                e <= 0 or a >= e for e, a in zip(extra.exponents, actual.exponents, strict=True)
+            ):
+                return f"; one factor of {_factor(extra)} too many?"
+            return f"; missing a factor of {missing.formula()}?"
     return ""
 
 

@@ -520,4 +520,39 @@ def test_a_wrong_factor_in_an_example_is_caught(path: Path) -> None:
         (line, 12, "error")
     ]
     assert "of potential has dimension" in diagnostics[0].message
-    assert "one factor of time too many?" in diagnostics[0].message
+    assert diagnostics[0].message.endswith("; missing a factor of 1/time?")
+
+
+def test_a_sum_inside_a_product_learns_its_dimension_from_the_product() -> None:
+    base = """\
+    coordinates: {x: {unit: m}, y: {unit: m}}
+    parameters: {m: {value: 1, unit: kg}, k: {value: 1, unit: N/m}, g: {value: 1, unit: m/s^2}}
+    kinetic: m*(x_dot^2 + y_dot^2)/2
+    potential: POTENTIAL
+    """
+    # two terms, one wrong: a majority cannot tell which; the energy around the sum can
+    assert diagnostics_of(base.replace("POTENTIAL", "(k*x + m*g*x)/2")) == [
+        "s.yaml:4:13: error: term 'k*x' of the sum 'k*x + m*g*x' has dimension"
+        " mass*length/time^2 (force); expected energy (mass*length^2/time^2); missing a factor"
+        " of length?"
+    ]
+    assert diagnostics_of(base.replace("POTENTIAL", "(m*g*y - k*x)*3")) == [
+        "s.yaml:4:21: error: term 'k*x' of the sum 'm*g*y - k*x' has dimension"
+        " mass*length/time^2 (force); expected energy (mass*length^2/time^2); missing a factor"
+        " of length?"
+    ]
+    # a consistent sum under a wrong factor: one error, at the whole term
+    assert diagnostics_of(base.replace("POTENTIAL", "m*(x^2 + y^2)/2")) == [
+        "s.yaml:4:12: error: term 'm*(x^2 + y^2)/2' of potential has dimension mass*length^2"
+        " (moment of inertia); expected energy (mass*length^2/time^2); missing a factor of"
+        " 1/time^2?"
+    ]
+    # three dimensions in one sum, nothing around it to tell: the majority wins
+    assert diagnostics_of(base.replace("POTENTIAL", "k*x^2*cos(x/y + x + m + x)")) == [
+        "s.yaml:4:22: error: argument 'x/y + x + m + x' of cos has dimension length; expected"
+        " dimensionless (an angle in rad or deg, or a ratio); one factor of length too many?",
+        "s.yaml:4:22: error: term 'x/y' of the sum 'x/y + x + m + x' has dimension"
+        " dimensionless; most terms have length; missing a factor of length?",
+        "s.yaml:4:32: error: term 'm' of the sum 'x/y + x + m + x' has dimension mass;"
+        " most terms have length",
+    ]

@@ -860,7 +860,7 @@ def _tube_oracle() -> tuple[Mech, me.LagrangesMethod]:
     ("text", "build"),
     [
         pytest.param(CHARGE_IN_FIELD, _charge_oracle, id="charge_in_field"),
-        pytest.param(DUMBBELL, _dumbbell_oracle, id="dumbbell", marks=pytest.mark.slow),
+        pytest.param(DUMBBELL, _dumbbell_oracle, id="dumbbell"),
         pytest.param(ROTATING_TUBE, _tube_oracle, id="rotating_tube"),
     ],
 )
@@ -955,6 +955,15 @@ def test_equations_are_multiples_of_the_exact_residuals(name: str) -> None:
         ratio_b = real(at(eq, b)) / real(at(r, b))
         assert ratio_a != 0, f"{name}: equation {i} vanishes"
         assert_close(ratio_a, ratio_b, f"{name}: equation {i} {eq} is not a multiple of {r}")
+
+
+@pytest.mark.parametrize("name", EXAMPLES)
+def test_equations_have_no_common_numerical_factor(name: str) -> None:
+    # "as clean as MATLAB's" (issue 2): 2 r'' + 2 g cos α − … is r'' + g cos α − … times 2
+    d = derived(name)
+    for i, eq in enumerate(d.equations):
+        content, _ = sp.factor_terms(sp.expand(eq)).as_coeff_Mul()
+        assert abs(content) == 1, f"{name}: equation {i} has the common factor {content}: {eq}"
 
 
 @pytest.mark.parametrize("name", EXAMPLES)

@@ -40,12 +40,14 @@ from . import rigid3d
 from .model import System
 from .simplification import Budget, equation, quotient, readable
 from .symbols import State, multiplier
-from .trigpoly import Poly, Ring, add_into, constant, mul, scale
+from .trigpoly import Poly, Ring, add_into, constant, scale
 
-#: Above this many terms in M and F together, ``solve="auto"`` keeps the mass-matrix form.
-#: The planar 3-link chain has 37 terms, the 4-link chain 64: explicit accelerations are shown
-#: up to about three links' worth of coupling.
-SOLVE_BUDGET = 50
+#: ``solve="auto"`` keeps the mass-matrix form when the determinant of [[M, −Aᵀ], [A, 0]] has
+#: more terms than this. The planar 3-link chain's has 7, the 4-link chain's 18 (and its explicit
+#: accelerations some 1,300 operations): explicit accelerations up to about three links' worth.
+SOLVE_BUDGET = 12
+#: ``solve="auto"`` does not expand the determinant of more than this many unknowns (q̈ and λ).
+AUTO_MAX_UNKNOWNS = 5
 #: A determinant or numerator with more terms than this is not laid out (``solve="always"``).
 EXPANSION_BUDGET = 40_000
 
@@ -121,8 +123,8 @@ def _dt(ring: Ring, s: State, p: Poly) -> Poly:
     """Total time derivative by the chain rule (q̈ terms included)."""
     out = ring.diff(p, s.time)
     for q, qd, qdd in zip(s.q, s.qd, s.qdd, strict=True):
-        add_into(out, mul(ring.diff(p, q), ring.symbol(qd)))
-        add_into(out, mul(ring.diff(p, qd), ring.symbol(qdd)))
+        add_into(out, ring.mul(ring.diff(p, q), ring.symbol(qd)))
+        add_into(out, ring.mul(ring.diff(p, qd), ring.symbol(qdd)))
     return out
 
 
@@ -130,7 +132,7 @@ def _at_rest(ring: Ring, s: State, velocity: Poly) -> Poly:
     """d/dt of ``velocity`` (a function of q, q̇, t) with every q̈ set to zero."""
     out = ring.diff(velocity, s.time)
     for q, qd in zip(s.q, s.qd, strict=True):
-        add_into(out, mul(ring.diff(velocity, q), ring.symbol(qd)))
+        add_into(out, ring.mul(ring.diff(velocity, q), ring.symbol(qd)))
     return out
 
 
@@ -146,24 +148,24 @@ def mass_matrix_and_forcing(ring: Ring, system: System) -> tuple[list[list[Poly]
         cp = ring.poly(c)
         if weight.free_symbols & moving:
             rate = _dt(ring, s, cp)
-            add_into(general, mul(ring.poly(weight / 2), mul(rate, rate)))
+            add_into(general, ring.mul(ring.poly(weight / 2), ring.mul(rate, rate)))
             continue
         w = ring.poly(weight)
         J = [ring.diff(cp, q) for q in s.q]
         velocity = ring.diff(cp, s.time)
         for j, qd in zip(J, s.qd, strict=True):
             if j:
-                add_into(velocity, mul(j, ring.symbol(qd)))
-        wa0 = mul(w, _at_rest(ring, s, velocity))
+                add_into(velocity, ring.mul(j, ring.symbol(qd)))
+        wa0 = ring.mul(w, _at_rest(ring, s, velocity))
         for i in range(n):
             if not J[i]:
                 continue
             if wa0:
-                add_into(F[i], mul(J[i], wa0), -1)
-            wj = mul(w, J[i])
+                add_into(F[i], ring.mul(J[i], wa0), -1)
+            wj = ring.mul(w, J[i])
             for k in range(i, n):
                 if J[k]:
-                    add_into(M[i][k], mul(wj, J[k]))
+                    add_into(M[i][k], ring.mul(wj, J[k]))
     if general:
         p = [ring.diff(general, qd) for qd in s.qd]
         for i in range(n):
@@ -172,7 +174,7 @@ def mass_matrix_and_forcing(ring: Ring, system: System) -> tuple[list[list[Poly]
             for k in range(n):
                 if i <= k:
                     add_into(M[i][k], ring.diff(p[i], s.qd[k]))
-                add_into(F[i], mul(ring.diff(p[i], s.q[k]), ring.symbol(s.qd[k])), -1)
+                add_into(F[i], ring.mul(ring.diff(p[i], s.q[k]), ring.symbol(s.qd[k])), -1)
     if system.dissipation != 0:
         R = ring.poly(system.dissipation)
         for i in range(n):
@@ -213,7 +215,7 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     """Derive the equations of motion of ``system``.
 
     ``solve``: "always" computes explicit accelerations, "never" keeps the mass-matrix form,
-    "auto" solves unless M and F together exceed :data:`SOLVE_BUDGET` terms.
+    "auto" solves unless the system's determinant exceeds :data:`SOLVE_BUDGET` terms.
     """
     if solve not in ("always", "auto", "never"):
         raise ValueError(f"solve must be 'always', 'auto' or 'never', not {solve!r}")
@@ -243,7 +245,7 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
             row = [ring.diff(fp, q) for q in s.q]
             rate = ring.diff(fp, s.time)
             for a, qd in zip(row, s.qd, strict=True):
-                add_into(rate, mul(a, ring.symbol(qd)))
+                add_into(rate, ring.mul(a, ring.symbol(qd)))
             A.append(row)
             b.append(_at_rest(ring, s, rate))
 
@@ -260,28 +262,21 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
             r: Poly = {}
             for k in range(n):
                 if M[i][k]:
-                    add_into(r, mul(M[i][k], ring.symbol(s.qdd[k])))
+                    add_into(r, ring.mul(M[i][k], ring.symbol(s.qdd[k])))
             add_into(r, F[i], -1)
             for j, lam in enumerate(lambdas):
                 if A[j][i]:
-                    add_into(r, mul(A[j][i], ring.symbol(lam)), -1)
+                    add_into(r, ring.mul(A[j][i], ring.symbol(lam)), -1)
             order = [s.qdd[i], *[a for a in s.qdd if a != s.qdd[i]]]
             equations.append(equation(ring, r, order, s.q, budget) if simplify else show(r))
 
-    size = sum(len(M[i][k]) for i in range(n) for k in range(i, n)) + sum(len(x) for x in F)
     accelerations: dict[sp.Symbol, sp.Expr] | None = None
     status = "solved"
     if solve == "never":
         status = "not requested"
-    elif solve == "auto" and size > SOLVE_BUDGET:
-        status = "skipped"
-        notes.append(
-            f"the system is large (M and F have {size} terms): showing the mass-matrix form"
-            " M q̈ = F; use --solve always for explicit accelerations"
-        )
     else:
         with timer("solve"):
-            solved = _cramer(M, F, A, b)
+            solved = _cramer(ring, M, F, A, b, auto=solve == "auto")
         if solved is None:
             status = "singular"
             notes.append(
@@ -328,11 +323,18 @@ def add_into_copy(p: Poly, q: Poly, factor: int = 1) -> Poly:
 
 
 def _cramer(
-    M: list[list[Poly]], F: list[Poly], A: list[list[Poly]], b: list[Poly]
+    ring: Ring,
+    M: list[list[Poly]],
+    F: list[Poly],
+    A: list[list[Poly]],
+    b: list[Poly],
+    auto: bool = False,
 ) -> tuple[list[Poly], list[Poly]] | str | None:
     """q̈ = numerator/denominator from [[M, −Aᵀ], [A, 0]] [q̈; λ] = [F; −b] by Cramer's rule.
 
-    None if the system is singular; a note if an expansion exceeds :data:`EXPANSION_BUDGET`.
+    None if the system is singular; a note (why not) if ``auto`` finds the system too large
+    (:data:`AUTO_MAX_UNKNOWNS`, :data:`SOLVE_BUDGET`) or an expansion exceeds
+    :data:`EXPANSION_BUDGET`.
     """
     n, m = len(M), len(A)
     size = n + m
@@ -345,14 +347,22 @@ def _cramer(
             K[i][n + j] = scale(A[j][i], -1)
             K[n + j][i] = A[j][i]
     if all(not K[i][k] for i in range(size) for k in range(size) if i != k):
-        if any(not K[i][i] for i in range(n)):
+        if any(not K[i][i] for i in range(size)):
             return None
         return [rhs[i] for i in range(n)], [K[i][i] for i in range(n)]
-    minors = _Minors(K)
+    large = (
+        "the system is large ({}): showing the mass-matrix form M q̈ = F;"
+        " use --solve always for explicit accelerations"
+    )
+    if auto and size > AUTO_MAX_UNKNOWNS:
+        return large.format(f"{size} unknown accelerations and multipliers, coupled")
+    minors = _Minors(ring, K)
     try:
         det = minors.det(tuple(range(size)), tuple(range(size)))
         if not det:
             return None
+        if auto and len(det) > SOLVE_BUDGET:
+            return large.format(f"the determinant of M has {len(det)} terms")
         numerators = []
         for i in range(n):
             others = tuple(k for k in range(size) if k != i)
@@ -364,7 +374,7 @@ def _cramer(
                 minor = minors.det(rows, others)
                 if minor:
                     sign = -1 if (pos + i) % 2 else 1
-                    add_into(num, mul(rhs[r], minor), sign)
+                    add_into(num, ring.mul(rhs[r], minor), sign)
                 minors.check(num)
             numerators.append(num)
     except _TooLarge as error:
@@ -383,7 +393,8 @@ class _TooLarge(Exception):
 class _Minors:
     """Determinants of submatrices of K by cofactor expansion along the first column, memoized."""
 
-    def __init__(self, K: list[list[Poly]]):
+    def __init__(self, ring: Ring, K: list[list[Poly]]):
+        self.ring = ring
         self.K = K
         self.memo: dict[tuple[tuple[int, ...], tuple[int, ...]], Poly] = {}
 
@@ -409,8 +420,7 @@ class _Minors:
                     continue
                 sub = self.det(rows[:pos] + rows[pos + 1 :], rest)
                 if sub:
-                    add_into(result, mul(entry, sub), -1 if pos % 2 else 1)
+                    add_into(result, self.ring.mul(entry, sub), -1 if pos % 2 else 1)
                     self.check(result)
         self.memo[key] = result
         return result
-

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from fractions import Fraction
 
 import sympy as sp
 
@@ -31,10 +32,9 @@ from .trigpoly import (
     ONE,
     Poly,
     Ring,
-    add_into,
     divide_monomial,
     monomial_gcd,
-    rational_content,
+    scale,
 )
 
 #: Polynomials with more terms than this get one layout (no comparison of candidates).
@@ -115,19 +115,25 @@ def quotient(ring: Ring, num: Poly, den: Poly, budget: Budget | None = None) -> 
     if not num:
         return sp.S.Zero
     common = monomial_gcd([num, den])
-    c = rational_content(den)
-    num = divide_monomial(num, common, c)
-    den = divide_monomial(den, common, c)
+    num = divide_monomial(num, common)
+    den = divide_monomial(den, common)
     if len(den) == 1:
         ((mono, mode), coeff) = next(iter(den.items()))
         if mode == ONE:  # a monomial: divide it into every term
-            return readable(ring, divide_monomial(num, mono, coeff), budget)
-    n_expr = readable(ring, num, budget)
-    d_expr = readable(ring, den, budget)
-    if d_expr.could_extract_minus_sign():
-        n_expr, d_expr = -n_expr, -d_expr
+            return _numerator(ring, divide_monomial(num, mono, coeff), budget)
+    large = len(num) > LAYOUT_BUDGET or len(den) > LAYOUT_BUDGET
+    if large and budget is not None:
+        budget.layout += 1
+    den_terms = ring.terms(den) if large else ring.choose(ring.terms(den))
+    c, _ = _term_content(den_terms)  # after squares: 2*M + 2*m*sin(θ)**2 has content 2
+    if den_terms and den_terms[0][0] < 0:
+        c = -c
+    den_terms = [(_div(k, c), m, t) for k, m, t in den_terms]
+    num = scale(num, Fraction(1) / Fraction(c))  # type: ignore[arg-type]
+    n_expr = _numerator(ring, num, budget)
+    d_expr = ring.format(den_terms)
     together = n_expr / d_expr
-    if len(den) > LAYOUT_BUDGET or len(num) > LAYOUT_BUDGET:
+    if large:
         return together
     if not any(f.is_Add for f in sp.Mul.make_args(d_expr)):
         # a single-term denominator such as sin(θ)**2: look for a common trigonometric factor
@@ -139,14 +145,22 @@ def quotient(ring: Ring, num: Poly, den: Poly, budget: Budget | None = None) -> 
         cancelled = sp.cancel(sp.expand_trig(n_expr) / d_expr)
         n2, d2 = sp.fraction(cancelled)
         if d2 != d_expr:
-            r = default_like(ring)
-            alternative = readable(r, r.poly(n2)) / readable(r, r.poly(d2))
+            r = fresh_ring(ring)
+            alternative = _numerator(r, r.poly(n2)) / readable(r, r.poly(d2))
             return smallest([together, alternative])
     return together
 
 
-def default_like(ring: Ring) -> Ring:
-    """A fresh ring with the same state (a product form must not meet the first ring's memo)."""
+def _numerator(ring: Ring, p: Poly, budget: Budget | None = None) -> sp.Expr:
+    """A numerator: like :func:`readable`, but common state factors may be pulled out too."""
+    if len(p) > LAYOUT_BUDGET:
+        return readable(ring, p, budget)
+    terms = ring.choose(ring.terms(p))
+    return smallest([ring.format(terms), ring.format(terms, pull_state=True)])
+
+
+def fresh_ring(ring: Ring) -> Ring:
+    """A new ring with the same state (a product form must not meet the first ring's memo)."""
     return Ring(state=ring.state, angles=[a for a in ring.atoms if a in ring.state])
 
 
@@ -168,42 +182,69 @@ def equation(
     """
     if not residual:
         return sp.S.Zero
-    common = monomial_gcd([residual])
+    large = len(residual) > LAYOUT_BUDGET
+    if large and budget is not None:
+        budget.layout += 1
+    terms = ring.terms(residual) if large else ring.choose(ring.terms(residual))
     divisible = set(coordinates)
-    positive = tuple(
+    rational, common = _term_content(terms)
+    kept = tuple(
         (i, e)
         for i, e in common
         if (ring.atoms[i].is_positive and ring.is_constant(i)) or ring.atoms[i] in divisible
     )
-    r = divide_monomial(residual, positive, rational_content(residual))
-    parts: dict[sp.Symbol, Poly] = {}
-    rest: Poly = {}
-    ids = {ring.index.get(a): a for a in accelerations}
-    for (mono, mode), c in r.items():
-        hit = [(j, (i, e)) for j, (i, e) in enumerate(mono) if i in ids and e == 1]
-        if len(hit) == 1 and sum(1 for i, _ in mono if i in ids) == 1:
-            j, (i, _) = hit[0]
-            add_into(parts.setdefault(ids[i], {}), {(mono[:j] + mono[j + 1 :], mode): c})
+    inverse = tuple((i, -e) for i, e in kept)
+    terms = [(_div(c, rational), _mono_mul(m, inverse), t) for c, m, t in terms]
+    ids = {ring.index[a]: a for a in accelerations if a in ring.index}
+    parts: dict[sp.Symbol, list[Term]] = {}
+    rest: list[Term] = []
+    for c, mono, trig in terms:
+        hit = [j for j, (i, e) in enumerate(mono) if i in ids]
+        if len(hit) == 1 and mono[hit[0]][1] == 1:
+            j = hit[0]
+            parts.setdefault(ids[mono[j][0]], []).append((c, mono[:j] + mono[j + 1 :], trig))
         else:
-            add_into(rest, {(mono, mode): c})
+            rest.append((c, mono, trig))
+    flip = False
     for a in accelerations:
         if a in parts:
-            if ring.expr(parts[a]).could_extract_minus_sign():
-                r = {k: -v for k, v in r.items()}
-                parts = {k: {kk: -vv for kk, vv in v.items()} for k, v in parts.items()}
-                rest = {k: -v for k, v in rest.items()}
+            flip = ring.format(parts[a]).could_extract_minus_sign()
             break
     else:
-        if readable(ring, r).could_extract_minus_sign():
-            r = {k: -v for k, v in r.items()}
-            rest = r
+        flip = ring.format(rest).could_extract_minus_sign()
+    if flip:
+        terms = [(-c, m, t) for c, m, t in terms]
+        parts = {a: [(-c, m, t) for c, m, t in ts] for a, ts in parts.items()}
+        rest = [(-c, m, t) for c, m, t in rest]
     grouped = sp.Add(
-        *[readable(ring, parts[a], budget) * a for a in accelerations if a in parts],
-        readable(ring, rest, budget) if rest else sp.S.Zero,
+        *[ring.format(parts[a]) * a for a in accelerations if a in parts],
+        ring.format(rest),
     )
-    if len(r) > LAYOUT_BUDGET:
+    if large:
         return grouped
-    return smallest([grouped, ring.expr(r)])
+    return smallest([grouped, ring.format(terms)])
+
+
+Term = tuple  # (coefficient, monomial, trigonometric factor), as in trigpoly
+
+
+def _term_content(terms: Sequence[Term]) -> tuple[object, tuple[tuple[int, int], ...]]:
+    from .trigpoly import _content_of
+
+    c, m = _content_of([(c, mono) for c, mono, _ in terms])
+    return abs(c), m
+
+
+def _div(c: object, d: object) -> object:
+    from .trigpoly import _norm
+
+    return _norm(Fraction(c) / Fraction(d))  # type: ignore[arg-type]
+
+
+def _mono_mul(a: tuple[tuple[int, int], ...], b: tuple[tuple[int, int], ...]) -> object:
+    from .trigpoly import _merge_mono
+
+    return _merge_mono(a, b)
 
 
 # -- expression level (stand-alone helpers) -------------------------------------------------------

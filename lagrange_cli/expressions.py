@@ -35,6 +35,7 @@ MAX_EXPONENT = 100  # |n| of a power with a constant exponent, and of a literal'
 MAX_SUM_POWER = 12  # (a + b + ...)**n expands to a number of terms exponential in n
 MAX_NUMBER_BITS = 400  # numerator/denominator of an exact constant (about 120 digits)
 MAX_SIZE = 50_000  # tree nodes of a built expression, definitions substituted
+MAX_TREE_DEPTH = 100  # levels of a built expression: SymPy recurses once (or more) per level
 
 #: How a name in the text is resolved: name -> SymPy expression.
 Scope = Mapping[str, sp.Expr]
@@ -72,18 +73,32 @@ class _Fail(Exception):
 
 def suggest(name: str, candidates: Iterable[str]) -> str:
     """`` (did you mean 'x'?)`` when a close candidate exists, else an empty string."""
-    close = difflib.get_close_matches(name, [str(c) for c in candidates], n=1, cutoff=0.7)
+    close = difflib.get_close_matches(name, [str(c) for c in candidates], n=1, cutoff=0.6)
     return f" (did you mean '{close[0]}'?)" if close else ""
 
 
 def expression_size(expr: sp.Basic, limit: int = MAX_SIZE) -> int:
     """Number of nodes in the tree of ``expr``, counting stops just above ``limit``."""
-    count = 0
-    for _ in sp.preorder_traversal(expr):
-        count += 1
-        if count > limit:
+    return _measure(expr, limit)[0]
+
+
+def expression_depth(expr: sp.Basic, limit: int = MAX_TREE_DEPTH) -> int:
+    """Levels of the tree of ``expr`` (an atom has 1), measuring stops just above ``limit``."""
+    return _measure(expr, MAX_SIZE * 4, limit)[1]
+
+
+def _measure(expr: sp.Basic, size_limit: int, depth_limit: int = 10**9) -> tuple[int, int]:
+    """Size and depth of ``expr``'s tree, without recursion (SymPy's own walks recurse)."""
+    size = deepest = 0
+    stack = [(expr, 1)]
+    while stack:
+        node, depth = stack.pop()
+        size += 1
+        deepest = max(deepest, depth)
+        if size > size_limit or deepest > depth_limit:
             break
-    return count
+        stack.extend((arg, depth + 1) for arg in node.args)
+    return size, deepest
 
 
 def parse_expression(
@@ -106,6 +121,8 @@ def parse_expression(
         return _Builder(text, scope, time_derivative, time_name, unknown).build()
     except _Fail as fail:
         raise InputError(where(fail.offset), fail.message) from None
+    except RecursionError:  # a safety net: the depth bounds should keep SymPy well inside
+        raise InputError(where(0), "expression is nested too deeply") from None
 
 
 def names_in(text: str) -> set[str]:
@@ -219,6 +236,7 @@ class _Builder:
         self.count = 0
         self.budget = 0  # tree size brought in by names (definitions)
         self.sizes: dict[str, int] = {}
+        self.depths: dict[str, int] = {}
 
     def build(self) -> sp.Expr:
         text = self.original
@@ -242,12 +260,15 @@ class _Builder:
         except (RecursionError, MemoryError, ValueError):
             raise _Fail(self.lead, "expression is too complex to parse") from None
         result = self.visit(tree.body, 0)
+        size, depth = _measure(result, MAX_SIZE, MAX_TREE_DEPTH)
+        if size > MAX_SIZE:
+            raise _Fail(self.lead, f"expression grows beyond {MAX_SIZE} terms")
+        if depth > MAX_TREE_DEPTH:
+            raise _Fail(self.lead, f"expression nests deeper than {MAX_TREE_DEPTH} levels")
         if result.has(*_NOT_FINITE):
             raise _Fail(self.lead, "expression divides by zero or is not finite")
         if result.has(sp.I):
             raise _Fail(self.lead, "expression is not real (a square root or log of a negative?)")
-        if expression_size(result) > MAX_SIZE:
-            raise _Fail(self.lead, f"expression grows beyond {MAX_SIZE} terms")
         return result
 
     # -- locations -------------------------------------------------------------------------
@@ -272,9 +293,10 @@ class _Builder:
             return self._at(index), "invalid number (a product needs '*', as in 2*x)"
         if index < 0 or index >= len(code):
             last = len(code.rstrip()) - 1
-            tail = self.original[: self._at(last) + 1].rstrip()[-2:]
+            end = self._at(last) + 1
+            tail = self.original[:end][-2:]
             tail = tail if tail in ("**", "//") else tail[-1:]
-            return self._at(last), f"incomplete expression: nothing follows '{tail}'"
+            return end - len(tail), f"incomplete expression: nothing follows '{tail}'"
         token = _token_at(code, index)
         offset = self._at(index)
         if token == "=":
@@ -316,7 +338,15 @@ class _Builder:
             value = self.scope[name]
             if not value.is_Atom:
                 if name not in self.sizes:
-                    self.sizes[name] = expression_size(value, MAX_SIZE - self.budget)
+                    self.sizes[name], self.depths[name] = _measure(
+                        value, MAX_SIZE - self.budget, MAX_TREE_DEPTH
+                    )
+                if self.depths[name] + depth > MAX_TREE_DEPTH:
+                    raise _Fail(
+                        offset,
+                        f"expression nests deeper than {MAX_TREE_DEPTH} levels once definitions"
+                        f" are substituted (here, '{name}')",
+                    )
                 self.budget += self.sizes[name]
                 if self.budget > MAX_SIZE:
                     raise _Fail(
@@ -362,26 +392,36 @@ class _Builder:
         skipped = len(gap) - len(gap.lstrip(" \t)"))
         return self._at(start + skipped)
 
+    def _operand(self, left: ast.expr, right: ast.expr) -> int:
+        """Offset where operand ``right`` starts, with its opening brackets (AST spans omit)."""
+        start = right.col_offset
+        floor = left.end_col_offset or 0
+        while start > floor and self.code[start - 1] in " \t(":
+            start -= 1
+        while self.code[start] in " \t":
+            start += 1
+        return self._at(start)
+
     def _chain(self, node: ast.BinOp, depth: int, ops: tuple[type, type]) -> sp.Expr:
         """``a + b - c + ...`` (or ``a * b / c ...``) as one level, so long sums nest flat."""
-        spine: list[tuple[ast.operator, ast.expr]] = []
+        spine: list[tuple[ast.operator, ast.expr, ast.expr]] = []
         head: ast.expr = node
         while isinstance(head, ast.BinOp) and isinstance(head.op, ops):
-            spine.append((head.op, head.right))
+            spine.append((head.op, head.left, head.right))
             head = head.left
         first = self.visit(head, depth)
         if ops[0] is ast.Add:
             terms = [first]
-            for op, right in reversed(spine):
+            for op, _, right in reversed(spine):
                 value = self.visit(right, depth)
                 terms.append(value if isinstance(op, ast.Add) else -value)
             return self._checked(sp.Add(*terms), node)
         result = first
-        for op, right in reversed(spine):
+        for op, left, right in reversed(spine):
             value = self.visit(right, depth)
             if isinstance(op, ast.Div):
                 if value == 0:
-                    raise _Fail(self._offset(right), "division by zero")
+                    raise _Fail(self._operand(left, right), "division by zero")
                 result = result / value
             else:
                 result = result * value
@@ -389,7 +429,7 @@ class _Builder:
         return self._checked(result, node)
 
     def _power(self, node: ast.BinOp, base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
-        at = self._offset(node.right)
+        at = self._operand(node.left, node.right)
         if exponent.is_number:
             size = _magnitude(exponent)
             if exponent.is_Integer and base.is_Add and size > MAX_SUM_POWER:
@@ -479,7 +519,7 @@ class _Builder:
             raise _Fail(offset, "atan2(0, 0) is undefined")
         result: sp.Expr = function(*args)  # type: ignore[operator]
         if result.has(*_NOT_FINITE):
-            raise _Fail(offset, f"{name}() is not finite here (a division by zero)")
+            raise _Fail(offset, f"{name}() is not finite at this argument")
         return self._checked(result, node)
 
     def _diff(self, node: ast.Call, depth: int) -> sp.Expr:
@@ -506,7 +546,8 @@ class _Builder:
         result = self.visit(args[0], depth)
         for _ in range(order):
             result = self.time_derivative(result)
-        if expression_size(result) > MAX_SIZE:
+        size, levels = _measure(result, MAX_SIZE, MAX_TREE_DEPTH)
+        if size > MAX_SIZE or levels > MAX_TREE_DEPTH:
             raise _Fail(offset, f"diff() grows beyond {MAX_SIZE} terms")
         return result
 

@@ -117,6 +117,7 @@ class _Builder:
         self.poisoned: set[sp.Symbol] = set()
         self.later: dict[str, Text] = {}
         self.uses: dict[str, set[str]] = {}
+        self.in_cycle: set[str] = set()
 
     def loc(self, text: Text) -> Location:
         if text.offset:
@@ -185,7 +186,9 @@ class _Builder:
             name = name_text.value
             if not self.claim(name_text, "a definition"):
                 continue
-            expr = self.expr(expr_text, f"definition '{name}'", self_name=name)
+            expr = None
+            if name not in self.in_cycle:  # else the cycle is reported where it was found
+                expr = self.expr(expr_text, f"definition '{name}'", self_name=name)
             self.later.pop(name, None)
             if (
                 expr is not None
@@ -286,6 +289,7 @@ class _Builder:
         if name in self.later:
             cycle = self._cycle(name, self_name)
             if cycle:
+                self.in_cycle.update(cycle)
                 return (
                     f"definitions refer to each other in a cycle ({' -> '.join(cycle)}):"
                     " write one of them without the others"
@@ -431,7 +435,10 @@ class _Builder:
             angles = [self.expr(a, what, velocities=False) for a in orientation.angles]
             if None in angles or None in components:
                 return None
-            sequence = (orientation.sequence.value.upper(), tuple(a for a in angles if a is not None))
+            sequence = (
+                orientation.sequence.value.upper(),
+                tuple(a for a in angles if a is not None),
+            )
             rotation = rigid3d.sequence_rotation(*sequence)
         tensor = rigid3d.inertia_matrix(tuple(c for c in components if c is not None))
         return Body(label, mass, position, rotation=rotation, inertia_tensor=tensor,
@@ -456,6 +463,8 @@ class _Builder:
         except InputError as error:
             self.errors.extend(error)
             return None
+        if expr.free_symbols & self.poisoned:
+            return None  # uses a value that failed: already reported
         try:
             value = to_float(expr)
         except (TypeError, ValueError):
@@ -472,22 +481,25 @@ class _Builder:
         values: dict[str, float] = {}
         pending = {sym.name: "has no value yet (a value may use those given before it)"
                    for _, sym in parameters}  # fmt: skip
-        pending.update({name: "is not a parameter" for name in self.state.names()})
+        pending.update({name: "is not a parameter with a value" for name in self.state.names()})
+        self.failed: dict[str, sp.Expr] = {}  # stand-ins for values that failed
         for p, sym in parameters:
             if p.value is None:
                 pending[sym.name] = "has no value"
                 continue
             known: dict[str, sp.Expr] = {k: sp.Float(v) for k, v in values.items()}
+            known.update(self.failed)
             value = self.number(p.value, known, f"value of '{sym.name}'", pending)
-            pending[sym.name] = "has no value (see its own error)"
-            if value is None:
-                continue
-            if p.positive and value <= 0:
+            if value is not None and p.positive and value <= 0:
                 self.errors.error(
                     self.loc(p.value),
                     f"parameter '{sym.name}' is positive, but its value is {value:g}"
                     " (add 'positive: false' for a parameter that may be zero or negative)",
                 )
+                value = None
+            if value is None:
+                self.failed[sym.name] = stand_in = sp.Dummy(sym.name)
+                self.poisoned.add(stand_in)
                 continue
             values[sym.name] = value
         self.pending = pending
@@ -496,6 +508,7 @@ class _Builder:
     def _initial(self, values: dict[str, float]) -> tuple[tuple[str, float], ...]:
         names = [n for q in self.state.q for n in (q.name, velocity_name(q.name))]
         known: dict[str, sp.Expr] = {k: sp.Float(v) for k, v in values.items()}
+        known.update(self.failed)
         pending = {**self.pending, **{n: "is part of the state" for n in self.state.names()}}
         out = []
         for name, value_text in self.spec.initial:

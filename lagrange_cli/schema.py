@@ -293,7 +293,21 @@ class _Validator:
         if not isinstance(node, yaml.ScalarNode) or node.tag.endswith(":null"):
             self.fail(node, f"expected {what}, got {kind(node)}")
             return None
+        if self.cut_by_comma(node):
+            self.fail(
+                node,
+                "inside [ ] or { } a ',' ends the value, so this expression is cut short:"
+                " put it in quotes, like 'atan2(y, x)'",
+            )
+            return None
         return Text(node.value, node)
+
+    def cut_by_comma(self, node: yaml.ScalarNode) -> bool:
+        """Whether a plain scalar in a flow collection was cut short by a ',' in brackets."""
+        if node.style is not None or node.value.count("(") <= node.value.count(")"):
+            return False
+        rest = self.source.text[node.end_mark.index : node.end_mark.index + 200].lstrip()
+        return rest.startswith(",")
 
     def text(self, node: yaml.Node, what: str = "text") -> str | None:
         t = self.scalar(node, what)
@@ -326,7 +340,11 @@ class _Validator:
             self.fail(node, f"expected a mapping of {what}, got {kind(node)}")
             return None
         out = []
+        cut = False
         for key_node, value in node.value:
+            if cut and isinstance(value, yaml.ScalarNode) and value.tag.endswith(":null"):
+                continue  # the rest of an expression cut short by ',': already reported
+            cut = isinstance(value, yaml.ScalarNode) and self.cut_by_comma(value)
             value_text = self.scalar(value, value_what)
             if value_text is not None:
                 out.append((Text(key_node.value, key_node), value_text))
@@ -393,8 +411,8 @@ class _Validator:
                 )  # fmt: skip
                 return None
         result = self.name_list(node, "coordinates")
-        if result is not None and not result:
-            self.fail(node, "a system needs at least one coordinate")
+        if result is not None and not result and not getattr(node, "value", None):
+            self.fail(node, "a system needs at least one coordinate")  # (not: all were bad)
         return result
 
     def key_parameters(self, node: yaml.Node) -> tuple[ParameterSpec, ...] | None:
@@ -452,7 +470,9 @@ class _Validator:
                 self.fail(value, f"expected a mapping with keys {_names(keys)}, got {kind(value)}")
                 continue
             singular = {"particles": "particle", "rigid_bodies": "rigid body"}.get(what, what)
+            known = len(self.errors.diagnostics)
             items = self.mapping_items(value, keys, f"key of {singular}")
+            misspelt = len(self.errors.diagnostics) > known
             if any(k.required and k.name not in items for k in keys):
                 continue
             mass = self.scalar(items["mass"], "an expression for the mass")
@@ -472,7 +492,10 @@ class _Validator:
                     continue
             elif "inertia" in items:
                 if "angle" not in items:
-                    self.fail(value, "a rigid body needs 'angle' (planar) or 'orientation' (3-D)")
+                    if not misspelt:
+                        self.fail(
+                            value, "a rigid body needs 'angle' (planar) or 'orientation' (3-D)"
+                        )
                     continue
                 if isinstance(items["inertia"], yaml.SequenceNode):
                     self.fail(
@@ -501,7 +524,7 @@ class _Validator:
 
     def position(self, node: yaml.Node) -> tuple[Text, ...] | None:
         if not isinstance(node, yaml.SequenceNode):
-            self.fail(node, f"expected a list of 1 to 3 coordinates [x, y, z], got {kind(node)}")
+            self.fail(node, f"expected a list of 1 to 3 components [x, y, z], got {kind(node)}")
             return None
         if not node.value:
             self.fail(node, "a position has 1 to 3 components [x, y, z], got none")
@@ -613,6 +636,8 @@ class _Validator:
             t = self.scalar(item, "an expression")
             if t is not None:
                 out.append(t)
+            elif isinstance(item, yaml.ScalarNode) and self.cut_by_comma(item):
+                return None  # what follows is the rest of the cut expression
         return tuple(out)
 
     def key_initial(self, node: yaml.Node) -> tuple[tuple[Text, Text], ...] | None:

@@ -25,7 +25,7 @@ import yaml
 from .errors import Diagnostic, InputError, Location
 
 MAX_FILE_BYTES = 1 << 20  # 1 MiB: far more than any system file needs
-MAX_NODES = 20_000  # counted through aliases, so an alias bomb cannot blow up the walk
+MAX_NODES = 5_000  # counted through aliases (an alias bomb stops here); a system needs ~100
 MAX_DEPTH = 50  # nesting of mappings and lists
 
 _STANDARD_TAGS = {
@@ -221,6 +221,12 @@ _SYNTAX_HINTS = {
 def _syntax_error(source: Source, error: yaml.MarkedYAMLError) -> InputError:
     mark = error.problem_mark or error.context_mark
     problem = error.problem or error.context or "invalid YAML"
+    if problem == "but found another document":
+        return InputError(
+            Location(source.name, 1, 1) if mark is None else _mark_location(source, mark),
+            "a system file holds one YAML document: remove this '---' and what follows,"
+            " or put the system in a file of its own",
+        )
     if problem.startswith("found character") and "\\t" in problem:
         problem = "found a tab character"
     hint = next((h for key, h in _SYNTAX_HINTS.items() if key in (error.problem or "")), "")

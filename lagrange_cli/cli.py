@@ -77,6 +77,8 @@ def warn(where: str, message: str) -> None:
 #: Commands that live in their own modules, imported only when used (or listed by --help).
 #: Each module keeps its heavy imports inside the command function.
 LAZY_COMMANDS: dict[str, str] = {
+    "batch": "lagrange_cli.cli_batch:batch",
+    "check": "lagrange_cli.cli_batch:check",
     "simulate": "lagrange_cli.cli_simulate:simulate",
     "codegen": "lagrange_cli.cli_simulate:codegen",
     "animate": "lagrange_cli.cli_simulate:animate",

@@ -1,0 +1,630 @@
+"""``lagrange batch``: outputs, isolation of bad files, exit codes, --check/--diff, determinism,
+the cache (hits, invalidation, corruption), shards, timeouts, interrupted runs, the gallery.
+
+Each test works on a few tiny systems in a temporary folder, with its own cache directory."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from typing import Any
+
+import pytest
+import sympy as sp
+from click.testing import CliRunner
+from sympy.parsing.sympy_parser import parse_expr
+
+from lagrange_cli import batch
+from lagrange_cli.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+
+PENDULUM = """\
+name: pendulum
+title: Simple pendulum
+coordinates: [theta]
+parameters: [m, l, g]
+particles:
+  bob: {mass: m, position: [l*sin(theta), -l*cos(theta)]}
+potential: -m*g*l*cos(theta)
+"""
+
+OSCILLATOR = """\
+title: Oscillator
+coordinates: [x]
+parameters: [m, k]
+particles:
+  a: {mass: m, position: [x]}
+potential: k*x**2/2
+"""
+
+FALL = """\
+title: Fall
+coordinates: [y]
+parameters: [m, g]
+particles:
+  ball: {mass: m, position: [y]}
+potential: m*g*y
+"""
+
+BAD = """\
+coordinates: [x]
+parameters: [m, k]
+particles:
+  a: {mass: m, position: [x]}
+potentail: k*x**2/2
+"""
+BAD_ERROR = ":5:1: error: unknown key 'potentail' (did you mean 'potential'?)"
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(main, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def tree(directory: Path) -> dict[str, bytes]:
+    """Every file under ``directory`` by relative path."""
+    return {
+        p.relative_to(directory).as_posix(): p.read_bytes()
+        for p in sorted(directory.rglob("*"))
+        if p.is_file()
+    }
+
+
+@pytest.fixture(autouse=True)
+def cache_dir(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    directory = tmp_path / "cache"
+    monkeypatch.setenv("LAGRANGE_CACHE_DIR", str(directory))
+    return directory
+
+
+@pytest.fixture
+def src(tmp_path: Path) -> Path:
+    """systems/pendulum.yaml, systems/mech/oscillator.yaml, systems/fall.yml."""
+    directory = tmp_path / "systems"
+    (directory / "mech").mkdir(parents=True)
+    (directory / "pendulum.yaml").write_text(PENDULUM)
+    (directory / "mech" / "oscillator.yaml").write_text(OSCILLATOR)
+    (directory / "fall.yml").write_text(FALL)
+    return directory
+
+
+@pytest.fixture
+def calls(monkeypatch: pytest.MonkeyPatch) -> list[list[str]]:
+    """Records the files each run actually derives (the cache misses)."""
+    recorded: list[list[str]] = []
+    real = batch.derive_all
+
+    def spy(jobs: Sequence[batch.Job], *args: Any, **kwargs: Any) -> Iterator[batch.Outcome]:
+        recorded.append(sorted(Path(job.source).name for job in jobs))
+        return real(jobs, *args, **kwargs)
+
+    monkeypatch.setattr(batch, "derive_all", spy)
+    return recorded
+
+
+def accelerations(path: Path) -> dict[str, sp.Expr]:
+    data = json.loads(path.read_text())
+    names = {n: sp.Symbol(n) for n in data["coordinates"] + data["parameters"]}
+    return {q: parse_expr(a, local_dict=names) for q, a in data["accelerations"].items()}
+
+
+# --- outputs ----------------------------------------------------------------------------------
+
+
+def test_writes_every_format_mirroring_folders(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    code, stdout, stderr = run(
+        "batch", str(src), "-o", str(out), "--format", "latex,json,markdown,text", "-j", "2"
+    )
+    assert code == 0, stderr
+    assert stdout == ""
+    assert stderr == "3 derived, 0 failed, 0 unchanged\n"
+    stems = ["fall", "mech/oscillator", "pendulum"]
+    exts = [".json", ".md", ".tex", ".txt"]
+    expected = {f"{s}{e}" for s in stems for e in exts} | {"index.md", "all.tex"}
+    assert set(tree(out)) == expected
+    theta, g, length = sp.symbols("theta g l")
+    acc = accelerations(out / "pendulum.json")
+    assert sp.simplify(acc["theta"] - (-g * sp.sin(theta) / length)) == 0
+    x, k, m = sp.symbols("x k m")
+    assert sp.simplify(accelerations(out / "mech" / "oscillator.json")["x"] + k * x / m) == 0
+    assert accelerations(out / "fall.json")["y"] == -g
+    assert (out / "pendulum.tex").read_text().startswith("% pendulum:")
+
+
+def test_default_formats_are_latex_and_json(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src / "pendulum.yaml"), "-o", str(out))[0] == 0
+    assert set(tree(out)) == {"pendulum.tex", "pendulum.json", "index.md", "all.tex"}
+
+
+def test_index_lists_systems_coordinates_and_links(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out), "--format", "markdown,json")[0] == 0
+    assert (out / "index.md").read_text() == (
+        "# Systems\n\nGenerated by `lagrange batch`; do not edit by hand.\n\n"
+        "| system | coordinates | markdown | json |\n"
+        "|---|---|---|---|\n"
+        "| Fall | $y$ | [fall.md](fall.md) | [fall.json](fall.json) |\n"
+        "| Oscillator | $x$ | [mech/oscillator.md](mech/oscillator.md)"
+        " | [mech/oscillator.json](mech/oscillator.json) |\n"
+        "| Simple pendulum | $\\theta$ | [pendulum.md](pendulum.md)"
+        " | [pendulum.json](pendulum.json) |\n"
+    )
+    assert not (out / "all.tex").exists()  # only with latex
+
+
+def needs(tool: str) -> None:
+    """Skip when ``tool`` is missing, except under CI, where a missing tool is a failure."""
+    if shutil.which(tool) is None:
+        if os.environ.get("CI"):
+            pytest.fail(f"{tool} is required under CI")
+        pytest.skip(f"{tool} is not installed")
+
+
+def test_all_tex_compiles_with_pdflatex(src: Path, tmp_path: Path) -> None:
+    needs("pdflatex")
+    (src / "odd.yaml").write_text(
+        FALL.replace("title: Fall", "title: 'Fall: θ & Ω, 50% of_it — {x} ~ ^ # $ \\\\ ✓'")
+    )
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out), "--format", "latex")[0] == 0
+    tex = (out / "all.tex").read_text()
+    assert "\\InputIfFileExists{mech/oscillator.tex}" in tex
+    assert "\\section{Fall: \\ensuremath{\\theta} \\& \\ensuremath{\\Omega}, 50\\% of\\_it" in tex
+    result = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "all.tex"],
+        cwd=out,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert result.returncode == 0, result.stdout[-2000:]
+    assert (out / "all.pdf").stat().st_size > 1000
+    assert "missing:" not in result.stdout
+
+
+# --- bad files and exit codes ---------------------------------------------------------------
+
+
+def test_a_bad_file_does_not_stop_the_others(src: Path, tmp_path: Path) -> None:
+    (src / "bad.yaml").write_text(BAD)
+    out = tmp_path / "out"
+    code, stdout, stderr = run("batch", str(src), "-o", str(out), "-j", "2")
+    assert code == 1
+    assert stdout == ""
+    bad = os.path.normpath(os.path.join(str(src), "bad.yaml"))
+    assert stderr == f"{bad}{BAD_ERROR}\n3 derived, 1 failed, 0 unchanged\n"
+    assert not (out / "bad.tex").exists() and not (out / "bad.json").exists()
+    assert (out / "pendulum.json").exists() and (out / "mech" / "oscillator.tex").exists()
+    assert not (out / "index.md").exists()  # a failed run does not rewrite the index
+
+
+def test_a_failed_system_keeps_its_old_outputs_and_the_old_index(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out))[0] == 0
+    before = tree(out)
+    (src / "pendulum.yaml").write_text(BAD)
+    code, _, stderr = run("batch", str(src), "-o", str(out))
+    assert code == 1
+    assert "1 failed" in stderr
+    assert tree(out) == before
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--shard", "0/2"], "K must be between 1 and N"),
+        (["--shard", "3/2"], "K must be between 1 and N"),
+        (["--shard", "two"], "--shard must be K/N"),
+        (["--format", "latex,pdf"], "a comma-separated list of latex, json, markdown, text"),
+        (["--jobs", "0"], "--jobs"),
+        (["--timeout", "0"], "--timeout"),
+        (["--quiet", "--verbose"], "contradict"),
+    ],
+)
+def test_usage_errors_exit_2(src: Path, tmp_path: Path, args: list[str], message: str) -> None:
+    out = tmp_path / "out"
+    code, stdout, stderr = run("batch", str(src), "-o", str(out), *args)
+    assert code == 2
+    assert message in stderr
+    assert stdout == ""
+    assert not out.exists()
+
+
+def test_missing_path_and_missing_outdir_exit_2(tmp_path: Path) -> None:
+    code, _, stderr = run("batch", str(tmp_path / "nope"), "-o", str(tmp_path / "out"))
+    assert code == 2
+    assert stderr == f"{tmp_path / 'nope'}: error: no such file or directory\n"
+    code, _, stderr = run("batch", str(tmp_path))
+    assert code == 2
+    assert "Missing option '-o'" in stderr
+
+
+def test_two_systems_with_one_output_name_exit_2(src: Path, tmp_path: Path) -> None:
+    (src / "pendulum.yml").write_text(PENDULUM)
+    code, _, stderr = run("batch", str(src), "-o", str(tmp_path / "out"))
+    assert code == 2
+    assert "would both be written to pendulum.tex" in stderr
+
+
+def test_a_system_named_index_exit_2(src: Path, tmp_path: Path) -> None:
+    (src / "index.yaml").write_text(FALL)
+    code, _, stderr = run("batch", str(src), "-o", str(tmp_path / "o"), "--format", "markdown")
+    assert code == 2
+    assert "would be written to index.md, the index" in stderr
+
+
+def test_exclude_and_hidden_folders(src: Path, tmp_path: Path) -> None:
+    (src / ".hidden").mkdir()
+    (src / ".hidden" / "bad.yaml").write_text(BAD)
+    out = tmp_path / "out"
+    excludes = ["--exclude", "mech", "--exclude", "*.yml"]
+    code, _, stderr = run("batch", str(src), "-o", str(out), *excludes)
+    assert code == 0, stderr
+    assert set(tree(out)) == {"pendulum.tex", "pendulum.json", "index.md", "all.tex"}
+
+
+def test_quiet_and_verbose(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    code, _, stderr = run("batch", str(src), "-o", str(out), "-q")
+    assert (code, stderr) == (0, "")
+    code, _, stderr = run("batch", str(src), "-o", str(out), "-v")
+    fall = os.path.normpath(os.path.join(str(src), "fall.yml"))
+    assert code == 0
+    assert stderr.splitlines() == [
+        f"{fall}: unchanged (cached)",
+        f"{os.path.normpath(os.path.join(str(src), 'mech/oscillator.yaml'))}: unchanged (cached)",
+        f"{os.path.normpath(os.path.join(str(src), 'pendulum.yaml'))}: unchanged (cached)",
+        "0 derived, 0 failed, 3 unchanged",
+    ]
+
+
+def test_an_empty_folder_is_nothing_to_do(tmp_path: Path) -> None:
+    (tmp_path / "empty").mkdir()
+    code, _, stderr = run("batch", str(tmp_path / "empty"), "-o", str(tmp_path / "out"))
+    assert (code, stderr) == (0, "no system files found\n")
+
+
+# --- check and diff ---------------------------------------------------------------------------
+
+
+def test_check_up_to_date_stale_and_missing(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out))[0] == 0
+    code, stdout, stderr = run("batch", str(src), "-o", str(out), "--check")
+    assert (code, stdout) == (0, "")
+    assert stderr == "0 out of date, 0 failed, 3 unchanged\n"
+
+    (out / "pendulum.tex").write_text("edited by hand\n")
+    (out / "mech" / "oscillator.json").unlink()
+    before = tree(out)
+    code, stdout, stderr = run("batch", str(src), "-o", str(out), "--check")
+    assert code == 1
+    assert stdout == ""
+    assert stderr.splitlines() == [
+        f"would create {out / 'mech' / 'oscillator.json'} (missing)",
+        f"would update {out / 'pendulum.tex'} (out of date)",
+        "2 out of date, 0 failed, 1 unchanged",
+    ]
+    assert tree(out) == before  # --check writes nothing
+
+    (out / "index.md").write_text("old index\n")
+    code, _, stderr = run("batch", str(src), "-o", str(out), "--check", "-q")
+    assert code == 1
+    assert f"would update {out / 'index.md'} (out of date)" in stderr.splitlines()
+
+
+def test_check_on_an_empty_outdir_lists_everything(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    code, _, stderr = run("batch", str(src / "pendulum.yaml"), "-o", str(out), "--check")
+    assert code == 1
+    assert stderr.splitlines() == [
+        f"would create {out / 'pendulum.tex'} (missing)",
+        f"would create {out / 'pendulum.json'} (missing)",
+        f"would create {out / 'index.md'} (missing)",
+        f"would create {out / 'all.tex'} (missing)",
+        "1 out of date, 0 failed, 0 unchanged",
+    ]
+    assert not out.exists()
+
+
+def test_check_fails_on_a_bad_file(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out))[0] == 0
+    (src / "bad.yaml").write_text(BAD)
+    code, _, stderr = run("batch", str(src), "-o", str(out), "--check")
+    assert code == 1
+    assert BAD_ERROR in stderr
+    assert stderr.endswith("0 out of date, 1 failed, 3 unchanged\n")
+
+
+def test_diff_prints_a_unified_diff_and_writes_nothing(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out), "--format", "json")[0] == 0
+    good = (out / "fall.json").read_text()
+    stale = good.replace('"name": "fall"', '"name": "fell"')
+    assert stale != good
+    (out / "fall.json").write_text(stale)
+    code, stdout, _ = run("batch", str(src), "-o", str(out), "--format", "json", "--diff")
+    assert code == 1
+    path = out / "fall.json"
+    assert stdout.startswith(f"--- {path}\t(current)\n+++ {path}\t(regenerated)\n@@ ")
+    assert '\n-  "name": "fell",\n+  "name": "fall",\n' in stdout
+    assert (out / "fall.json").read_text() == stale
+
+
+# --- determinism, cache, shards -----------------------------------------------------------------
+
+
+def test_output_is_the_same_for_any_jobs(src: Path, tmp_path: Path) -> None:
+    (src / "mech" / "b.yaml").write_text(PENDULUM.replace("name: pendulum\n", ""))
+    (src / "mech" / "c.yaml").write_text(OSCILLATOR + "dissipation: x_dot**2/2\n")
+    fmt = ["--format", "latex,json,markdown,text", "--no-cache"]
+    outs = []
+    for jobs in ("1", "2", "2"):
+        out = tmp_path / f"out{len(outs)}"
+        code, _, stderr = run("batch", str(src), "-o", str(out), "-j", jobs, *fmt)
+        assert code == 0, stderr
+        outs.append(tree(out))
+    assert len(outs[0]) == 5 * 4 + 2
+    assert outs[0] == outs[1] == outs[2]
+
+
+def test_cache_hit_and_invalidation(
+    src: Path, tmp_path: Path, calls: list[list[str]], cache_dir: Path
+) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out))[0] == 0
+    assert calls == [["fall.yml", "oscillator.yaml", "pendulum.yaml"]]
+    first = tree(out)
+    assert len(list(cache_dir.rglob("*.json"))) == 3 * 2
+
+    # unchanged: nothing derived, even into a fresh OUTDIR
+    fresh = tmp_path / "fresh"
+    code, _, stderr = run("batch", str(src), "-o", str(fresh))
+    assert (code, stderr) == (0, "3 derived, 0 failed, 0 unchanged\n")
+    assert len(calls) == 1
+    assert tree(fresh) == first
+
+    # the file's bytes change (a comment): only that file is derived again
+    (src / "pendulum.yaml").write_text(PENDULUM + "# a comment\n")
+    assert run("batch", str(src), "-o", str(out))[0] == 0
+    assert calls[-1] == ["pendulum.yaml"]
+
+    # an option that changes output: everything again; a new format: everything again
+    assert run("batch", str(src), "-o", str(out), "--solve", "never")[0] == 0
+    assert calls[-1] == ["fall.yml", "oscillator.yaml", "pendulum.yaml"]
+    assert run("batch", str(src), "-o", str(out), "--format", "text")[0] == 0
+    assert calls[-1] == ["fall.yml", "oscillator.yaml", "pendulum.yaml"]
+    # ... and back: cached
+    count = len(calls)
+    assert run("batch", str(src), "-o", str(out), "--solve", "never")[0] == 0
+    assert len(calls) == count
+
+    # --no-cache derives everything
+    assert run("batch", str(src), "-o", str(out), "--no-cache")[0] == 0
+    assert calls[-1] == ["fall.yml", "oscillator.yaml", "pendulum.yaml"]
+
+
+def test_cache_key_depends_on_versions_and_options() -> None:
+    from lagrange_cli.cache import make_key
+
+    base = make_key(b"x", "a.yaml", "json", {"solve": "auto"})
+    assert base == make_key(b"x", "a.yaml", "json", {"solve": "auto"})
+    others = {
+        make_key(b"y", "a.yaml", "json", {"solve": "auto"}),
+        make_key(b"x", "b.yaml", "json", {"solve": "auto"}),
+        make_key(b"x", "a.yaml", "latex", {"solve": "auto"}),
+        make_key(b"x", "a.yaml", "json", {"solve": "never"}),
+    }
+    assert base not in others and len(others) == 4
+
+
+def test_corrupt_cache_entries_are_ignored(
+    src: Path, tmp_path: Path, calls: list[list[str]], cache_dir: Path
+) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out), "--format", "json")[0] == 0
+    good = tree(out)
+    entries = sorted(cache_dir.rglob("*.json"))
+    assert len(entries) == 3
+    # 1: not JSON at all; 2: the output changed but not the checksum; 3: truncated
+    entries[0].write_text("{not json")
+    record = json.loads(entries[1].read_text())
+    record["output"] = record["output"].replace('"name"', '"evil"')
+    entries[1].write_text(json.dumps(record))
+    entries[2].write_bytes(entries[2].read_bytes()[:40])
+    shutil.rmtree(out)
+    code, _, stderr = run("batch", str(src), "-o", str(out), "--format", "json")
+    assert code == 0, stderr
+    assert calls[-1] == ["fall.yml", "oscillator.yaml", "pendulum.yaml"]
+    assert tree(out) == good
+    # and the entries were rewritten: the next run is a hit
+    assert run("batch", str(src), "-o", str(out), "--format", "json")[0] == 0
+    assert len(calls) == 2
+
+
+def test_a_valid_looking_entry_with_the_wrong_shape_is_ignored(tmp_path: Path) -> None:
+    from lagrange_cli.cache import Cache, Entry
+
+    cache = Cache(tmp_path)
+    meta = {"name": "a", "title": "A", "coordinates": ["x"], "notes": []}
+    cache.put("k" * 64, Entry("text\n", meta))
+    assert cache.get("k" * 64) == Entry("text\n", meta)
+    path = cache.path("k" * 64)
+    record = json.loads(path.read_text())
+    for change in ({"meta": {**meta, "coordinates": "x"}}, {"key": "j" * 64}, {"entry": 0}):
+        path.write_text(json.dumps({**record, **change}))
+        assert cache.get("k" * 64) is None
+    assert Cache(tmp_path, enabled=False).get("k" * 64) is None
+
+
+def test_select_shard_is_round_robin_over_sorted_files() -> None:
+    jobs = [batch.Job(name, f"{name}.yaml") for name in "edcba"]
+    assert [j.rel for j in batch.select_shard(jobs, 1, 2)] == ["a", "c", "e"]
+    assert [j.rel for j in batch.select_shard(jobs, 2, 2)] == ["b", "d"]
+    assert batch.select_shard(jobs, 3, 6) == [batch.Job("c", "c.yaml")]
+    assert batch.select_shard(jobs, 6, 6) == []
+
+
+def test_the_union_of_shards_is_the_full_run(src: Path, tmp_path: Path) -> None:
+    for name in ("a", "b"):
+        (src / "mech" / f"{name}.yaml").write_text(FALL.replace("Fall", f"Fall {name}"))
+    full = tmp_path / "full"
+    assert run("batch", str(src), "-o", str(full), "--format", "markdown,latex")[0] == 0
+    union: dict[str, bytes] = {}
+    for k in (1, 2, 3):
+        out = tmp_path / f"shard{k}"
+        code, _, stderr = run(
+            "batch", str(src), "-o", str(out), "--format", "markdown,latex", "--shard", f"{k}/3"
+        )
+        assert code == 0, stderr
+        files = tree(out) if out.exists() else {}
+        assert not set(files) & set(union)  # shards are disjoint
+        assert ("index.md" in files) == (k == 1)  # shard 1 writes the index
+        union.update(files)
+    assert union == tree(full)
+
+
+def test_shard_check_against_a_full_run(src: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out))[0] == 0
+    for k in (1, 2):
+        code, _, stderr = run("batch", str(src), "-o", str(out), "--shard", f"{k}/2", "--check")
+        assert code == 0, stderr
+    assert stderr == "0 out of date, 0 failed, 1 unchanged\n"
+
+
+# --- timeouts, crashes, interruptions -----------------------------------------------------------
+
+
+def _chain(n: int) -> str:
+    """A planar n-link pendulum: with --solve always, n = 4 takes minutes."""
+    lines = [f"coordinates: [{', '.join(f'q{i}' for i in range(1, n + 1))}]", "parameters: [g]"]
+    lines.append("definitions:")
+    for i in range(1, n + 1):
+        previous = (f"x{i - 1} + ", f"y{i - 1} ") if i > 1 else ("", "")
+        lines += [f"  x{i}: {previous[0]}sin(q{i})", f"  y{i}: {previous[1]}-cos(q{i})"]
+    lines.append("particles:")
+    lines += [f"  b{i}: {{mass: {i}, position: [x{i}, y{i}]}}" for i in range(1, n + 1)]
+    lines.append("potential: " + " + ".join(f"{i}*g*y{i}" for i in range(1, n + 1)))
+    return "\n".join(lines) + "\n"
+
+
+def test_a_system_over_the_timeout_fails_and_the_run_goes_on(tmp_path: Path) -> None:
+    src = tmp_path / "systems"
+    src.mkdir()
+    (src / "fall.yaml").write_text(FALL)
+    (src / "slow.yaml").write_text(_chain(4))
+    out = tmp_path / "out"
+    code, _, stderr = run(
+        "batch", str(src), "-o", str(out), "--solve", "always", "--timeout", "3", "-j", "2"
+    )
+    assert code == 1
+    assert stderr == (
+        f"{src / 'slow.yaml'}: error: timed out after 3 s\n1 derived, 1 failed, 0 unchanged\n"
+    )
+    assert (out / "fall.json").exists() and not (out / "slow.json").exists()
+
+
+def crash_on_b(job: batch.Job) -> batch.Outcome:
+    """A worker that kills its process on system 'b' (imported by the pool's workers)."""
+    if job.rel == "b":
+        os._exit(3)
+    return batch.Outcome(job, outputs={"json": job.rel + "\n"}, meta={"notes": []})
+
+
+def test_a_crashed_worker_fails_only_its_own_system() -> None:
+    jobs = [batch.Job(name, f"{name}.yaml") for name in "abcd"]
+    outcomes = {o.job.rel: o for o in batch.run_pool(jobs, crash_on_b, 2)}
+    assert set(outcomes) == set("abcd")
+    assert [rel for rel, o in sorted(outcomes.items()) if not o.ok] == ["b"]
+    assert outcomes["b"].errors == (
+        "b.yaml: error: the worker process died (a crash, or it ran past --timeout where it"
+        " could not be interrupted)",
+    )
+    assert outcomes["c"].outputs == {"json": "c\n"}
+
+
+KILLER = """\
+import os, signal, sys
+real, count = os.replace, [0]
+def replace(source, target):
+    count[0] += 1
+    if count[0] == 2:
+        os.kill(os.getpid(), signal.SIGKILL)  # killed between writing a file and renaming it
+    real(source, target)
+os.replace = replace
+from lagrange_cli.cli import main
+main(sys.argv[1:])
+"""
+
+
+def test_a_killed_run_leaves_every_output_old_or_new(src: Path, tmp_path: Path) -> None:
+    out, new = tmp_path / "out", tmp_path / "new"
+    assert run("batch", str(src), "-o", str(out), "--no-cache")[0] == 0
+    old = tree(out)
+    for path in src.rglob("*.y*ml"):
+        path.write_text(path.read_text().replace("potential: ", "potential: 3*"))
+    assert run("batch", str(src), "-o", str(new), "--no-cache")[0] == 0
+    fresh = tree(new)
+    assert set(old) == set(fresh)
+    assert all(old[name] != fresh[name] for name in old if name not in ("index.md", "all.tex"))
+
+    result = subprocess.run(
+        [sys.executable, "-c", KILLER, "batch", str(src), "-o", str(out), "--no-cache", "-j", "1"],
+        capture_output=True,
+        timeout=300,
+    )
+    assert result.returncode == -signal.SIGKILL
+    after = {name: data for name, data in tree(out).items() if not name.endswith(".tmp")}
+    assert set(after) == set(old)
+    assert after["fall.tex"] == fresh["fall.tex"]  # the first file written is new
+    assert {name for name in after if after[name] != old[name]} == {"fall.tex"}
+
+
+def test_an_error_while_writing_leaves_the_outputs_intact(
+    src: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    out = tmp_path / "out"
+    assert run("batch", str(src), "-o", str(out), "--no-cache")[0] == 0
+    old = tree(out)
+    (src / "fall.yml").write_text(FALL.replace("Fall", "Drop"))
+    real = os.replace
+
+    def failing(source: str, target: str) -> None:
+        if str(target).endswith("fall.json"):
+            raise OSError(28, "No space left on device")
+        real(source, target)
+
+    monkeypatch.setattr(os, "replace", failing)
+    code, _, stderr = run("batch", str(src), "-o", str(out), "--no-cache")
+    assert code == 2
+    assert stderr == f"{out / 'fall.json'}: error: cannot write output: No space left on device\n"
+    after = tree(out)
+    assert set(after) == set(old)  # no temporary file left behind
+    assert after["fall.json"] == old["fall.json"]
+
+
+# --- the gallery in this repository ---------------------------------------------------------------
+
+
+REGENERATE = "lagrange batch systems/ -o docs/gallery --format markdown,latex"
+
+
+def test_gallery_is_up_to_date(monkeypatch: pytest.MonkeyPatch) -> None:
+    """docs/gallery is what the command in REGENERATE writes."""
+    monkeypatch.chdir(ROOT)
+    code, stdout, stderr = run(
+        "batch", "systems/", "-o", "docs/gallery", "--format", "markdown,latex", "--check"
+    )
+    assert code == 0, f"{stderr}\nregenerate with: {REGENERATE}"
+    assert stdout == ""

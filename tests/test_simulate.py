@@ -188,7 +188,7 @@ def test_cli_json_npz_and_plot(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (("--set", "kk=3"), "--set kk=3: error: 'kk' is not a parameter\n"),
+        (("--set", "zeta=3"), "--set zeta=3: error: 'zeta' is not a parameter\n"),
         (("--set", "k"), "--set k: error: expected NAME=VALUE after --set, e.g. --set k=50"),
         (("--set", "k=__import__('os')"), "--set k=__import__('os'): error:"),
         (("--set", "k=-2"), "--set k=-2: error: parameter 'k' is positive, but the value is -2"),

@@ -306,8 +306,25 @@ def valid_test_files() -> list[Path]:
     return sorted(p for p in data.rglob("*.yaml") if "invalid" not in p.parts)
 
 
+def _load_all(files: list[Path]) -> int:
+    loaded = 0
+    for path in files:
+        try:
+            load_system(path)
+            loaded += 1
+        except InputError:
+            pass  # some test data are meant to fail later checks; loading must still not eval
+    return loaded
+
+
 def test_loading_never_evaluates_file_text(monkeypatch: pytest.MonkeyPatch) -> None:
     import sympy.parsing.sympy_parser
+
+    files = [*SYSTEMS, *valid_test_files()]
+    assert len(SYSTEMS) >= 12
+    # a first pass imports whatever loading imports lazily (sympy.physics.units calls
+    # sympify('yotta') when it is first imported: constant text, not the file's)
+    assert _load_all(files) >= len(SYSTEMS)
 
     targets = {
         id(sys.modules["sympy.core.sympify"].sympify): "sympify",
@@ -323,16 +340,7 @@ def test_loading_never_evaluates_file_text(monkeypatch: pytest.MonkeyPatch) -> N
     monkeypatch.setattr(
         type(sp.S), "__call__", _refuse_strings(type(sp.S).__call__, "S()"), raising=True
     )
-    files = [*SYSTEMS, *valid_test_files()]
-    assert len(SYSTEMS) >= 12
-    loaded = 0
-    for path in files:
-        try:
-            load_system(path)
-            loaded += 1
-        except InputError:
-            pass  # some test data are meant to fail later checks; loading must still not eval
-    assert loaded >= len(SYSTEMS)
+    assert _load_all(files) >= len(SYSTEMS)
     # and the guard itself works
     with pytest.raises(AssertionError, match="sympify called on a string"):
         sympy.sympify("1 + 1")

@@ -118,6 +118,11 @@ def simulate(
     for name, value in (("--rtol", rtol), ("--atol", atol)):
         if not value > 0:
             raise InputError(Location(name), f"the tolerance must be positive, not {value:g}")
+    if plot_path == "":
+        import os
+
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise InputError(Location("--plot"), "no display to show a window: give a file")
     derivation = _derive(file, solve)
     system = derivation.system
     values = numeric.resolve_parameters(
@@ -133,14 +138,7 @@ def simulate(
     if text is not None:
         click.echo(text, nl=False)
     if plot_path is not None:
-        if plot_path == "":
-            import os
-
-            if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-                raise InputError(Location("--plot"), "no display to show a window: give a file")
-            sim.plot(result, None)
-        else:
-            sim.plot(result, plot_path)
+        sim.plot(result, plot_path or None)
     click.echo(result.summary(), err=True)
 
 

@@ -199,12 +199,17 @@ def test_cli_json_npz_and_plot(tmp_path: Path) -> None:
         ),
         (("--t-end", "-1"), "--t-end: error: the end time must be positive, not -1"),
         (("--rtol", "0"), "--rtol: error: the tolerance must be positive, not 0"),
+        (("--plot",), "--plot: error: no display to show a window: give a file"),
     ],
 )
-def test_cli_bad_options_exit_2(args: tuple[str, ...], message: str, tmp_path: Path) -> None:
+def test_cli_bad_options_exit_2(
+    args: tuple[str, ...], message: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     target = tmp_path / "out.csv"
     code, out, err = invoke(
-        "simulate", str(SYSTEMS / "elastic_pendulum.yaml"), *args, "-o", str(target)
+        "simulate", str(SYSTEMS / "elastic_pendulum.yaml"), "-o", str(target), *args
     )
     assert code == 2
     assert out == ""

@@ -116,7 +116,7 @@ def test_markdown_has_title_and_math_blocks() -> None:
     assert code == 0
     assert out.startswith("# Elastic pendulum\n")
     assert "$$" in out
-    assert "| $m$ | 1 | bob mass |" in out
+    assert "| $m$ | 1 | kg | bob mass |" in out  # with its unit (issue 7)
 
 
 def test_stdin_is_read_with_dash() -> None:

@@ -19,26 +19,23 @@ pool breaks, and the unfinished systems are run again one by one so the culprit 
 from __future__ import annotations
 
 import contextlib
-import difflib
-import faulthandler
 import fnmatch
 import functools
-import multiprocessing
-import multiprocessing.connection
 import os
 import signal
 import sys
-import threading
-import unicodedata
 from collections.abc import Callable, Generator, Iterable, Iterator, Mapping, Sequence
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
-from multiprocessing.context import BaseContext
 from pathlib import Path
 from types import FrameType
-from typing import IO, Any
-from urllib.parse import quote
+from typing import IO, TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from concurrent.futures import Future, ProcessPoolExecutor
+    from multiprocessing.context import BaseContext
+
+# multiprocessing, concurrent.futures and the like are imported where they are used: a run
+# that finds every system in the cache starts no process and should not pay for them.
 
 from .cache import Cache, Entry, make_key
 from .errors import Diagnostic, InputError, Location
@@ -181,6 +178,9 @@ _devnull: IO[str] | None = None
 def _init_worker() -> None:
     """Worker start-up: the parent handles Ctrl-C; import the heavy modules before any timing."""
     global _devnull
+    import multiprocessing
+    import threading
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _devnull = open(os.devnull, "w")  # noqa: SIM115 - lives as long as the worker
     parent = multiprocessing.parent_process()
@@ -192,6 +192,8 @@ def _init_worker() -> None:
 
 
 def _exit_with_parent(sentinel: int) -> None:
+    import multiprocessing.connection
+
     multiprocessing.connection.wait([sentinel])
     os._exit(1)
 
@@ -211,6 +213,8 @@ def work(
     job: Job, formats: Sequence[str], solve: str, timeout: float | None, derive: bool = True
 ) -> Outcome:
     """Load, derive and render ``job`` (or with ``derive=False`` only load it, for the index)."""
+    import faulthandler
+
     from .mechanics import derive as derive_system
     from .model import load_system
     from .render import render
@@ -277,6 +281,9 @@ def check_file(path: str) -> tuple[Diagnostic, ...]:
 
 
 def _executor(workers: int) -> ProcessPoolExecutor:
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
     context: BaseContext
     if "forkserver" in multiprocessing.get_all_start_methods():
         # fork is unsafe in a threaded parent; a fork server that has already imported SymPy
@@ -311,6 +318,9 @@ def run_pool(jobs: Sequence[Job], worker: Worker, workers: int) -> Iterator[Outc
     """
     if not jobs:
         return
+    from concurrent.futures import as_completed
+    from concurrent.futures.process import BrokenProcessPool
+
     broken: list[Job] = []
     executor = _executor(max(1, min(workers, len(jobs))))
     try:
@@ -357,6 +367,8 @@ def _md_cell(text: str) -> str:
 
 def index_markdown(entries: Sequence[tuple[Job, Mapping[str, Any]]], formats: Sequence[str]) -> str:
     """``index.md``: a table of the systems, their coordinates and a link to each output."""
+    from urllib.parse import quote
+
     lines = [
         "# Systems",
         "",
@@ -381,6 +393,8 @@ _TEX_SPECIAL = {
 
 def tex_text(text: str) -> str:
     """Plain text for pdflatex: specials escaped, Greek letters as math, other symbols as '?'."""
+    import unicodedata
+
     out = []
     for c in " ".join(text.split()):
         if c in _TEX_SPECIAL:
@@ -435,6 +449,8 @@ def _read(path: Path) -> str | None:
 
 def unified_diff(path: Path, old: str | None, new: str) -> str:
     """A unified diff from the file at ``path`` (``old``; None when missing) to ``new``."""
+    import difflib
+
     a = (old or "").splitlines(keepends=True)
     b = new.splitlines(keepends=True)
     lines = difflib.unified_diff(

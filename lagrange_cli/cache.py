@@ -45,13 +45,23 @@ def cache_dir() -> Path:
 
 
 @functools.cache
-def _sympy_version() -> str:
-    # importlib.metadata, not ``import sympy``: a fully cached run never imports SymPy.
-    from importlib.metadata import PackageNotFoundError, version
-
+def sympy_version() -> str:
+    """``sympy.__version__``, read without importing SymPy (a cached run never imports it)."""
     if "sympy" in sys.modules:
         return str(sys.modules["sympy"].__version__)
-    try:
+    import importlib.util
+    import re
+
+    spec = importlib.util.find_spec("sympy")  # finds the package, does not run it
+    if spec is not None and spec.origin:
+        with contextlib.suppress(OSError):
+            release = (Path(spec.origin).parent / "release.py").read_text(encoding="utf-8")
+            match = re.search(r"""^__version__\s*=\s*["']([^"']+)["']""", release, re.M)
+            if match:
+                return match.group(1)
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:  # pragma: no cover - SymPy has kept its version in release.py since 2011
         return version("sympy")
     except PackageNotFoundError:  # pragma: no cover - sympy is a dependency
         return "unknown"
@@ -75,7 +85,7 @@ def make_key(data: bytes, source: str, fmt: str, options: Mapping[str, str]) -> 
     header = {
         "entry": ENTRY_VERSION,
         "lagrange": __version__,
-        "sympy": _sympy_version(),
+        "sympy": sympy_version(),
         "code": code_fingerprint(),
         "source": source,
         "format": fmt,

@@ -11,6 +11,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import time
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -589,6 +590,57 @@ def test_a_killed_run_leaves_every_output_old_or_new(src: Path, tmp_path: Path) 
     assert set(after) == set(old)
     assert after["fall.tex"] == fresh["fall.tex"]  # the first file written is new
     assert {name for name in after if after[name] != old[name]} == {"fall.tex"}
+
+
+def test_sigterm_stops_the_run_and_its_workers(tmp_path: Path) -> None:
+    """A cancelled CI job: exit 130, finished outputs kept, no worker left holding the pipes."""
+    src = tmp_path / "systems"
+    src.mkdir()
+    (src / "fall.yaml").write_text(FALL)
+    (src / "slow.yaml").write_text(_chain(4))
+    out = tmp_path / "out"
+    command = [sys.executable, "-m", "lagrange_cli", "batch", str(src), "-o", str(out)]
+    process = subprocess.Popen(
+        [*command, "--solve", "always", "-j", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
+    try:
+        deadline = time.monotonic() + 120
+        while not (out / "fall.json").exists() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert (out / "fall.json").exists()
+        process.send_signal(signal.SIGTERM)
+        _, stderr = process.communicate(timeout=60)  # returns once every child is gone
+    finally:
+        process.kill()
+    assert process.returncode == 130
+    assert stderr.decode() == "lagrange: interrupted\n"
+    assert set(tree(out)) == {"fall.tex", "fall.json"}
+
+
+def test_progress_bar_only_on_a_terminal(src: Path, tmp_path: Path) -> None:
+    import pty
+
+    controller, terminal = pty.openpty()
+    out = tmp_path / "out"
+    command = [sys.executable, "-m", "lagrange_cli", "batch", str(src), "-o", str(out)]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=terminal)
+    os.close(terminal)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(controller, 4096)
+        except OSError:  # EIO: the other side is closed
+            break
+        if not chunk:
+            break
+        shown += chunk
+    os.close(controller)
+    stdout, _ = process.communicate(timeout=120)
+    assert process.returncode == 0
+    text = shown.decode()
+    assert "[" + "-" * 30 + "] 0/3" in text and "[" + "#" * 30 + "] 3/3" in text
+    assert text.endswith("\r\x1b[K3 derived, 0 failed, 0 unchanged\r\n")
+    assert stdout == b""
 
 
 def test_an_error_while_writing_leaves_the_outputs_intact(

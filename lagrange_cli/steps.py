@@ -74,10 +74,10 @@ def _name(name: str) -> Label:
     return Label(unicode_name(name), latex_name(name), name)
 
 
-def _body_label(prefix: str, latex_prefix: str, body: str) -> Label:
-    return Label(
-        f"{prefix}_{body}", f"{latex_prefix}_{{\\mathrm{{{latex_text(body)}}}}}", f"{prefix}_{body}"
-    )
+def _body_label(prefix: str, latex_prefix: str, body: str, key: str = "") -> Label:
+    """``r_bob``; ``key`` names it in JSON where ``prefix`` is not ASCII (φ → angle)."""
+    latex = f"{latex_prefix}_{{\\mathrm{{{latex_text(body)}}}}}"
+    return Label(f"{prefix}_{body}", latex, f"{key or prefix}_{body}")
 
 
 def _partial(of: str, by: sp.Symbol, time: str = "") -> Label:
@@ -118,12 +118,16 @@ def transcript(d: Derivation) -> tuple[Step, ...]:
         velocity = tuple(tidy(st.dt(x)) for x in body.position)
         positions.append(Row(_body_label("v", "\\mathbf{v}", body.name), velocity))
         if body.angle is not None:
-            positions.append(Row(_body_label("φ", "\\varphi", body.name), body.angle))
-            positions.append(Row(_body_label("ω", "\\omega", body.name), tidy(st.dt(body.angle))))
+            positions.append(Row(_body_label("φ", "\\varphi", body.name, "angle"), body.angle))
+            positions.append(
+                Row(_body_label("ω", "\\omega", body.name, "omega"), tidy(st.dt(body.angle)))
+            )
         if body.rotation is not None:
             positions.append(Row(_body_label("R", "R", body.name), body.rotation))
             omega = rigid3d.body_angular_velocity(body, st)
-            positions.append(Row(_body_label("ω", "\\boldsymbol{\\omega}", body.name), omega))
+            positions.append(
+                Row(_body_label("ω", "\\boldsymbol{\\omega}", body.name, "omega"), omega)
+            )
         energy = rigid3d.body_kinetic_energy(body, st)
         body_energy.append(energy)
         energies.append(Row(_body_label("T", "T", body.name), energy))

@@ -152,7 +152,7 @@ def test_positions_velocities_and_energies(case: tuple[Derivation, tuple[Step, .
         assert isinstance(energy, sp.Expr)
         assert agree(energy, ref.body_energy(body.name), d)
         if body.angle is not None:
-            assert agree(value(positions, f"ω_{body.name}"), ref.velocity(body.angle), d)
+            assert agree(value(positions, f"omega_{body.name}"), ref.velocity(body.angle), d)
     energy_step = step(steps, "lagrangian")
     L = value(energy_step, "L")
     assert isinstance(L, sp.Expr)

@@ -348,3 +348,15 @@ def test_cli_steps_with_bad_input_exits_2(tmp_path: Path) -> None:
     assert result.exit_code == 2
     assert result.stdout == ""
     assert result.stderr.startswith(f"{bad}:3:")
+
+
+def test_mass_matrix_form_when_not_solved() -> None:
+    d = derive(load_system(SYSTEMS / "elastic_pendulum.yaml"), solve="never")
+    last = transcript(d)[-1]
+    assert last.key == "mass_matrix"
+    assert value(last, "M11") == d.mass_matrix[0, 0]
+    assert value(last, "M22") == d.mass_matrix[1, 1]
+    assert [value(last, f"F{i + 1}") for i in range(2)] == list(d.forcing)
+    assert "not solved (not requested)" in last.note
+    text = render_steps(d, "text")
+    assert "8. Mass-matrix form" in text and "  M11 = m" in text

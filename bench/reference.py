@@ -19,6 +19,17 @@ def _emit(**record: Any) -> None:
     print(json.dumps(record), flush=True)
 
 
+class _Clock:
+    """CPU and wall seconds since construction."""
+
+    def __init__(self) -> None:
+        self.cpu = time.process_time()
+        self.wall = time.perf_counter()
+
+    def record(self) -> dict[str, float]:
+        return {"cpu": time.process_time() - self.cpu, "wall": time.perf_counter() - self.wall}
+
+
 def build(family: str, n: int) -> tuple[Any, list[Any], dict[Any, Any]]:
     """The Lagrangian, coordinates (dynamicsymbols) and a map to plain symbols for counting."""
     import sympy as sp
@@ -97,30 +108,30 @@ def main(argv: list[str] | None = None) -> int:
     from sympy.physics.mechanics import LagrangesMethod
 
     n = args.n
-    start = time.perf_counter()
+    clock = _Clock()
     lagrangian, q, plain = build(args.family, n)
     method = LagrangesMethod(lagrangian, q)
     method.form_lagranges_equations()
     mass_matrix = method.mass_matrix
     forcing = method.forcing
-    _emit(phase="form", seconds=time.perf_counter() - start)
+    _emit(phase="form", **clock.record())
     _emit(
         phase="form_ops",
         ops=int(sp.count_ops(mass_matrix.xreplace(plain)))
         + int(sp.count_ops(forcing.xreplace(plain))),
     )
 
-    start = time.perf_counter()
+    clock = _Clock()
     rhs = method.rhs()
-    _emit(phase="rhs", seconds=time.perf_counter() - start)
+    _emit(phase="rhs", **clock.record())
     dof = len(q)
     accelerations = rhs[dof:, :]
     if args.count_rhs:
         _emit(phase="rhs_ops", ops=int(sp.count_ops(accelerations.xreplace(plain))))
     if args.simplify:
-        start = time.perf_counter()
+        clock = _Clock()
         simplified = sp.simplify(rhs)
-        _emit(phase="simplify", seconds=time.perf_counter() - start)
+        _emit(phase="simplify", **clock.record())
         _emit(phase="simplify_ops", ops=int(sp.count_ops(simplified[dof:, :].xreplace(plain))))
     return 0
 

@@ -2,7 +2,8 @@
 
 ``python -m bench.worker FAMILY N [--solve auto|always|never]``: writes the system file, then times
 ``load_system`` (parse), ``derive`` (its own phases, from ``Derivation.timings``) and, once
-``lagrange_cli.render`` exists, ``render(derivation, "json")``. Sizes are SymPy operation counts.
+``lagrange_cli.render`` exists, ``render(derivation, "json")``. Times are CPU seconds of this
+process (``time.process_time``; the wall time of ``derive`` too); sizes are SymPy operation counts.
 """
 
 from __future__ import annotations
@@ -28,24 +29,26 @@ def main(argv: list[str] | None = None) -> int:
 
     import sympy as sp
 
-    from lagrange_cli import derive, load_system
+    from lagrange_cli.mechanics import derive  # imported before timing: parse is parse only
+    from lagrange_cli.model import load_system
 
     record: dict[str, object] = {}
     with tempfile.TemporaryDirectory() as tmp:
         (path,) = write(Path(tmp), args.family, [args.n])
-        start = time.perf_counter()
+        start = time.process_time()
         system = load_system(path)
-        record["parse"] = time.perf_counter() - start
-    start = time.perf_counter()
+        record["parse"] = time.process_time() - start
+    start, wall = time.process_time(), time.perf_counter()
     derivation = derive(system, solve=args.solve)
-    record["derive"] = time.perf_counter() - start
+    record["derive"] = time.process_time() - start
+    record["derive_wall"] = time.perf_counter() - wall
     record.update(dict(getattr(derivation, "timings", ())))
     if importlib.util.find_spec("lagrange_cli.render") is not None:
         from lagrange_cli.render import render
 
-        start = time.perf_counter()
+        start = time.process_time()
         render(derivation, "json")
-        record["render"] = time.perf_counter() - start
+        record["render"] = time.process_time() - start
     record["status"] = derivation.solve_status
     record["notes"] = list(derivation.notes)
     record["ops_mf"] = int(sp.count_ops(derivation.mass_matrix)) + int(

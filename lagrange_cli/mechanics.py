@@ -33,6 +33,7 @@ import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from fractions import Fraction
 
 import sympy as sp
 
@@ -60,7 +61,7 @@ class Derivation:
     common positive factors); ``mass_matrix * q̈ = forcing + constraint_jacobianᵀ λ`` holds
     exactly; ``accelerations`` maps each coordinate to q̈ (multipliers eliminated), or is None
     where M is singular or the explicit form was not asked for (see ``solve_status``).
-    ``timings`` lists seconds per phase (for ``bench/``; not part of the result's value).
+    ``timings`` lists CPU seconds per phase (for ``bench/``; not part of the result's value).
     """
 
     system: System
@@ -138,17 +139,27 @@ def _at_rest(ring: Ring, s: State, velocity: Poly) -> Poly:
 
 def mass_matrix_and_forcing(ring: Ring, system: System) -> tuple[list[list[Poly]], list[Poly]]:
     """M and F of M q̈ = F (constraint forces excluded), as polynomials of ``ring``."""
+    M, F, _ = _form(ring, system)
+    return M, F
+
+
+def _form(ring: Ring, system: System) -> tuple[list[list[Poly]], list[Poly], Poly]:
+    """M, F and the kinetic energy T, as polynomials of ``ring``."""
     s = system.state
     n = s.n
     M: list[list[Poly]] = [[{} for _ in range(n)] for _ in range(n)]
     F: list[Poly] = [{} for _ in range(n)]
-    general = ring.poly(system.kinetic - system.potential + rigid3d.rotational_energy(system))
+    extra = ring.poly(system.kinetic + rigid3d.rotational_energy(system))
+    T: Poly = dict(extra)
+    general = add_into_copy(extra, ring.poly(system.potential), -1)
     moving = set(s.q) | set(s.qd) | {s.time}
     for weight, c in _components(system):
         cp = ring.poly(c)
         if weight.free_symbols & moving:
             rate = _dt(ring, s, cp)
-            add_into(general, ring.mul(ring.poly(weight / 2), ring.mul(rate, rate)))
+            energy = ring.mul(ring.poly(weight / 2), ring.mul(rate, rate))
+            add_into(general, energy)
+            add_into(T, energy)
             continue
         w = ring.poly(weight)
         J = [ring.diff(cp, q) for q in s.q]
@@ -156,6 +167,10 @@ def mass_matrix_and_forcing(ring: Ring, system: System) -> tuple[list[list[Poly]
         for j, qd in zip(J, s.qd, strict=True):
             if j:
                 add_into(velocity, ring.mul(j, ring.symbol(qd)))
+        if explicit := ring.diff(cp, s.time):  # ½ w (J q̇ + ∂c/∂t)²: the J q̇ part comes from M
+            rest = add_into_copy(velocity, explicit, -1)
+            add_into(T, ring.mul(w, ring.mul(rest, explicit)))
+            add_into(T, ring.mul(w, ring.mul(explicit, explicit)), Fraction(1, 2))
         wa0 = ring.mul(w, _at_rest(ring, s, velocity))
         for i in range(n):
             if not J[i]:
@@ -166,6 +181,11 @@ def mass_matrix_and_forcing(ring: Ring, system: System) -> tuple[list[list[Poly]
             for k in range(i, n):
                 if J[k]:
                     add_into(M[i][k], ring.mul(wj, J[k]))
+    for i in range(n):  # T of the components: ½ q̇ᵀ M q̇ (the rest was added above)
+        for k in range(i, n):
+            if M[i][k]:
+                velocities = ring.mul(ring.symbol(s.qd[i]), ring.symbol(s.qd[k]))
+                add_into(T, ring.mul(M[i][k], velocities), 1 if i < k else Fraction(1, 2))
     if general:
         p = [ring.diff(general, qd) for qd in s.qd]
         for i in range(n):
@@ -184,7 +204,7 @@ def mass_matrix_and_forcing(ring: Ring, system: System) -> tuple[list[list[Poly]
     for i in range(n):
         for k in range(i):
             M[i][k] = M[k][i]
-    return M, F
+    return M, F, T
 
 
 def equations_of_motion(system: System) -> tuple[sp.Matrix, sp.Matrix]:
@@ -204,11 +224,11 @@ class _Timer:
 
     @contextmanager
     def __call__(self, name: str) -> Iterator[None]:
-        start = time.perf_counter()
+        start = time.process_time()
         try:
             yield
         finally:
-            self.phases.append((name, time.perf_counter() - start))
+            self.phases.append((name, time.process_time() - start))
 
 
 def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Derivation:
@@ -229,14 +249,10 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     def show(p: Poly) -> sp.Expr:
         return readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
 
-    with timer("energies"):
-        T = kinetic_energy(system)
-        Tp = ring.poly(T)
+    with timer("form"):
+        M, F, Tp = _form(ring, system)
         Up = ring.poly(system.potential)
         Lp = add_into_copy(Tp, Up, -1)
-
-    with timer("form"):
-        M, F = mass_matrix_and_forcing(ring, system)
         lambdas = tuple(multiplier(j + 1) for j in range(len(system.constraints)))
         A: list[list[Poly]] = []
         b: list[Poly] = []
@@ -315,7 +331,7 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     )
 
 
-def add_into_copy(p: Poly, q: Poly, factor: int = 1) -> Poly:
+def add_into_copy(p: Poly, q: Poly, factor: int | Fraction = 1) -> Poly:
     """``p + factor * q`` (a new polynomial)."""
     out = dict(p)
     add_into(out, q, factor)

@@ -38,7 +38,9 @@ from .trigpoly import (
 )
 
 #: Polynomials with more terms than this get one layout (no comparison of candidates).
-LAYOUT_BUDGET = 400
+LAYOUT_BUDGET = 120
+#: Candidate layouts of an equation or numerator are compared only up to this many terms.
+COMPARE_BUDGET = 60
 #: ``sympy.cancel`` of a quotient is tried only below this many operations.
 CANCEL_BUDGET = 400
 
@@ -153,7 +155,7 @@ def quotient(ring: Ring, num: Poly, den: Poly, budget: Budget | None = None) -> 
 
 def _numerator(ring: Ring, p: Poly, budget: Budget | None = None) -> sp.Expr:
     """A numerator: like :func:`readable`, but common state factors may be pulled out too."""
-    if len(p) > LAYOUT_BUDGET:
+    if len(p) > COMPARE_BUDGET:
         return readable(ring, p, budget)
     terms = ring.choose(ring.terms(p))
     return smallest([ring.format(terms), ring.format(terms, pull_state=True)])
@@ -220,7 +222,7 @@ def equation(
         *[ring.format(parts[a]) * a for a in accelerations if a in parts],
         ring.format(rest),
     )
-    if large:
+    if len(terms) > COMPARE_BUDGET:
         return grouped
     return smallest([grouped, ring.format(terms)])
 

@@ -28,7 +28,7 @@ import sympy as sp
 
 Coeff = int | Fraction
 Mono = tuple[tuple[int, int], ...]  # (atom id, nonzero exponent), sorted by id
-Freq = tuple[tuple[int, Fraction], ...]  # (symbol id, nonzero multiplier), first one positive
+Freq = tuple[tuple[int, Coeff], ...]  # (symbol id, nonzero multiplier), first one positive
 Mode = tuple[int, Freq]  # (0, f): cos(f·θ); (1, f): sin(f·θ); (0, ()) is the constant 1
 Key = tuple[Mono, Mode]
 Poly = dict[Key, Coeff]
@@ -97,11 +97,11 @@ def _merge_mono(a: Mono, b: Mono) -> Mono:
 
 def _freq_combine(a: Freq, b: Freq, sign: int) -> tuple[Freq, int]:
     """a + sign·b, normalized so its first multiplier is positive; and the sign flip (±1)."""
-    d: dict[int, Fraction] = dict(a)
+    d: dict[int, Coeff] = dict(a)
     for i, x in b:
         v = d.get(i, 0) + sign * x
         if v:
-            d[i] = v
+            d[i] = _norm(v)
         else:
             del d[i]
     items = tuple(sorted(d.items()))
@@ -209,6 +209,7 @@ class Ring:
         self._datom: dict[tuple[int, int], Poly] = {}
         self._cosine_of: dict[int, int] = {}  # opaque cos(X) atom -> sin(X) atom
         self._factored: dict[tuple[tuple[Coeff, Mono], ...], sp.Expr] = {}
+        self._expr_cache: dict[object, sp.Expr] = {}
         for a in angles:  # coordinates first: their order fixes the sign of sin(θ1 − θ2)
             self.atom(a)
 
@@ -347,13 +348,13 @@ class Ring:
     def _freq(self, arg: sp.Expr) -> Freq | None:
         """``arg`` as a linear combination of symbols with rational multipliers, else None."""
         terms = sp.Add.make_args(arg)
-        out: dict[int, Fraction] = {}
+        out: dict[int, Coeff] = {}
         for t in terms:
             c, rest = t.as_coeff_Mul()
             if not (c.is_Rational and rest.is_Symbol):
                 return None
             i = self.atom(rest)
-            out[i] = out.get(i, Fraction(0)) + Fraction(int(c.p), int(c.q))
+            out[i] = _norm(out.get(i, 0) + (Fraction(int(c.p), int(c.q)) if c.q != 1 else int(c.p)))
         return tuple(sorted((i, x) for i, x in out.items() if x))
 
     # -- calculus ------------------------------------------------------------------------------
@@ -437,14 +438,25 @@ class Ring:
         return terms if rewritten is None else rewritten
 
     def _trig_expr(self, trig: Trig) -> sp.Expr:
-        out: sp.Expr = sp.S.One
-        for kind, f, n in trig:
-            arg = sp.Add(*[_rational(x) * self.atoms[i] for i, x in f])
-            out *= (sp.cos(arg) if kind == COS else sp.sin(arg)) ** n
-        return out
+        got = self._expr_cache.get(trig)
+        if got is None:
+            factors = []
+            for kind, f, n in trig:
+                arg = sp.Add(*[_rational(x) * self.atoms[i] for i, x in f])
+                sign = 1
+                if arg.could_extract_minus_sign():  # what sin/cos would do, done once here
+                    arg, sign = -arg, (-1 if kind == SIN else 1)
+                # a linear combination of symbols: evaluating sin/cos would find nothing more
+                func = sp.cos(arg, evaluate=False) if kind == COS else sp.sin(arg, evaluate=False)
+                factors.append((sign * func) ** n)
+            got = self._expr_cache[trig] = sp.Mul(*factors)
+        return got
 
     def _mono_expr(self, mono: Mono) -> sp.Expr:
-        return sp.Mul(*[self.atoms[i] ** e for i, e in mono])
+        got = self._expr_cache.get(mono)
+        if got is None:
+            got = self._expr_cache[mono] = sp.Mul(*[self.atoms[i] ** e for i, e in mono])
+        return got
 
     def _flat(self, terms: Sequence[Term]) -> sp.Expr:
         return sp.Add(
@@ -471,7 +483,7 @@ class Ring:
             common_trig = terms[0][2]
         groups: dict[tuple[Mono, Trig], list[tuple[Coeff, Mono]]] = defaultdict(list)
         for c, mono, trig in terms:
-            c = c / content_c
+            c = _exact_div(c, content_c)
             rest = _divide_mono(mono, content_m)
             state = tuple((i, e) for i, e in rest if not self._constant[i])
             params = tuple((i, e) for i, e in rest if self._constant[i])
@@ -482,7 +494,9 @@ class Ring:
         for (state, trig), coeffs in groups.items():
             cc, cm = _content_of(coeffs)
             prim = tuple(
-                sorted(((_norm(c / cc), _divide_mono(m, cm)) for c, m in coeffs), key=_coeff_key)
+                sorted(
+                    ((_exact_div(c, cc), _divide_mono(m, cm)) for c, m in coeffs), key=_coeff_key
+                )
             )
             if prim[0][0] < 0:
                 prim = tuple((-c, m) for c, m in prim)
@@ -547,7 +561,7 @@ class Ring:
             if len(trig) == 1:
                 _, f, n = trig[0]
                 if n == 1 and all(x.denominator == 1 and x.numerator % 2 == 0 for _, x in f):
-                    halves.add(tuple((i, x / 2) for i, x in f))
+                    halves.add(tuple((i, x.numerator // 2) for i, x in f))
         if not halves:
             return None
         current = list(terms)
@@ -610,6 +624,12 @@ def _trig(mode: Mode) -> Trig:
     return () if mode == ONE else ((mode[0], mode[1], 1),)
 
 
+def _exact_div(a: Coeff, b: Coeff) -> Coeff:
+    if isinstance(a, int) and isinstance(b, int) and a % b == 0:
+        return a // b
+    return _norm(Fraction(a) / b)
+
+
 def _rational(c: Coeff) -> sp.Expr:
     if isinstance(c, Fraction):
         return sp.Rational(c.numerator, c.denominator)
@@ -629,20 +649,32 @@ def _content_of(pairs: Sequence[tuple[Coeff, Mono]]) -> tuple[Coeff, Mono]:
     num = 0
     den = 1
     for c, _ in pairs:
-        f = Fraction(c)
-        num = gcd(num, f.numerator)
-        den = den * f.denominator // gcd(den, f.denominator)
+        if isinstance(c, int):
+            num = gcd(num, c)
+        else:
+            num = gcd(num, c.numerator)
+            den = den * c.denominator // gcd(den, c.denominator)
     rational: Coeff = _norm(Fraction(num, den)) if num else 1
     if all(c < 0 for c, _ in pairs):
         rational = -rational
-    ids = {i for _, m in pairs for i, _ in m}
+    total = len(pairs)
+    low: dict[int, int] = {}
+    high: dict[int, int] = {}
+    count: dict[int, int] = {}
+    for _, m in pairs:
+        for i, e in m:
+            count[i] = count.get(i, 0) + 1
+            if e < low.get(i, e + 1):
+                low[i] = e
+            if e > high.get(i, e - 1):
+                high[i] = e
     common = {}
-    for i in ids:
-        exps = [dict(m).get(i, 0) for _, m in pairs]
-        if all(e > 0 for e in exps):
-            common[i] = min(exps)
-        elif all(e < 0 for e in exps):
-            common[i] = max(exps)
+    for i, n in count.items():
+        if n == total:  # in every term: a common factor if all exponents share a sign
+            if low[i] > 0:
+                common[i] = low[i]
+            elif high[i] < 0:
+                common[i] = high[i]
     return rational, tuple(sorted((i, e) for i, e in common.items() if e))
 
 

@@ -1,0 +1,1 @@
+"""Benchmarks: scalable system families, our pipeline against ``LagrangesMethod`` (issue 6)."""

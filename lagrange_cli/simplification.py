@@ -32,9 +32,13 @@ from .trigpoly import (
     ONE,
     Poly,
     Ring,
+    Term,
     divide_monomial,
+    exact_div,
+    merge_mono,
     monomial_gcd,
     scale,
+    term_content,
 )
 
 #: Polynomials with more terms than this get one layout (no comparison of candidates).
@@ -131,7 +135,7 @@ def quotient(ring: Ring, num: Poly, den: Poly, budget: Budget | None = None) -> 
     if den_terms and den_terms[0][0] < 0:
         c = -c
     den_terms = [(_div(k, c), m, t) for k, m, t in den_terms]
-    num = scale(num, Fraction(1) / Fraction(c))  # type: ignore[arg-type]
+    num = scale(num, Fraction(1) / c)
     n_expr = _numerator(ring, num, budget)
     d_expr = ring.format(den_terms)
     together = n_expr / d_expr
@@ -227,26 +231,9 @@ def equation(
     return smallest([grouped, ring.format(terms)])
 
 
-Term = tuple  # (coefficient, monomial, trigonometric factor), as in trigpoly
-
-
-def _term_content(terms: Sequence[Term]) -> tuple[object, tuple[tuple[int, int], ...]]:
-    from .trigpoly import _content_of
-
-    c, m = _content_of([(c, mono) for c, mono, _ in terms])
-    return abs(c), m
-
-
-def _div(c: object, d: object) -> object:
-    from .trigpoly import _norm
-
-    return _norm(Fraction(c) / Fraction(d))  # type: ignore[arg-type]
-
-
-def _mono_mul(a: tuple[tuple[int, int], ...], b: tuple[tuple[int, int], ...]) -> object:
-    from .trigpoly import _merge_mono
-
-    return _merge_mono(a, b)
+_term_content = term_content
+_div = exact_div
+_mono_mul = merge_mono
 
 
 # -- expression level (stand-alone helpers) -------------------------------------------------------

@@ -257,7 +257,7 @@ class Ring:
             rest = tuple((j, x) for j, x in mono if j != i)
             if e % 2:
                 rest = _merge_mono(rest, ((i, 1),))
-            square = {(UNIT, ONE): 1, (((cos[i], 2),), ONE): -1}  # 1 - sin(X)**2
+            square: Poly = {(UNIT, ONE): 1, (((cos[i], 2),), ONE): -1}  # 1 - sin(X)**2
             add_into(out, self._pythagoras(mul({(rest, mode): c}, power(square, e // 2))))
         return out
 
@@ -705,7 +705,23 @@ def rational_content(p: Poly) -> Coeff:
     if not p:
         return 1
     c, _ = _content_of([(c, UNIT) for c in p.values()])
-    return abs(c)
+    return -c if c < 0 else c
+
+
+def term_content(terms: Sequence[Term]) -> tuple[Coeff, Mono]:
+    """Positive rational gcd and common monomial (shared sign of exponent) of ``terms``."""
+    c, m = _content_of([(c, mono) for c, mono, _ in terms])
+    return (-c if c < 0 else c), m
+
+
+def exact_div(a: Coeff, b: Coeff) -> Coeff:
+    """``a / b`` for rational coefficients, an ``int`` where it is whole."""
+    return _exact_div(a, b)
+
+
+def merge_mono(a: Mono, b: Mono) -> Mono:
+    """The product of two monomials."""
+    return _merge_mono(a, b)
 
 
 def divide_monomial(p: Poly, mono: Mono, c: Coeff = 1) -> Poly:

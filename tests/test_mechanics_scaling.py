@@ -93,18 +93,18 @@ def chain_closed_form(n: int) -> tuple[sp.Matrix, sp.Matrix, dict[str, sp.Symbol
         return sp.Add(*[names[f"m_{r}"] for r in range(j, n + 1)])
 
     th = [names[f"theta_{i}"] for i in range(1, n + 1)]
-    l = [names[f"l_{i}"] for i in range(1, n + 1)]
+    ln = [names[f"l_{i}"] for i in range(1, n + 1)]
     v = [names[f"theta_{i}_dot"] for i in range(1, n + 1)]
-    M = sp.Matrix(n, n, lambda i, j: l[i] * l[j] * tail(max(i, j) + 1) * sp.cos(th[i] - th[j]))
+    M = sp.Matrix(n, n, lambda i, j: ln[i] * ln[j] * tail(max(i, j) + 1) * sp.cos(th[i] - th[j]))
     F = sp.Matrix(
         n,
         1,
         lambda i, _: (
-            -l[i]
+            -ln[i]
             * sp.Add(
-                *[l[j] * tail(max(i, j) + 1) * sp.sin(th[i] - th[j]) * v[j] ** 2 for j in range(n)]
+                *[ln[j] * tail(max(i, j) + 1) * sp.sin(th[i] - th[j]) * v[j] ** 2 for j in range(n)]
             )
-            - g * l[i] * tail(i + 1) * sp.sin(th[i])
+            - g * ln[i] * tail(i + 1) * sp.sin(th[i])
         ),
     )
     return M, F, names
@@ -161,7 +161,7 @@ def test_double_pendulum_form() -> None:
     assert d.accelerations is not None
     s = {x.name: x for e in d.accelerations.values() for x in e.free_symbols}
     den = s["l_1"] * (s["m_1"] + s["m_2"] * sp.sin(s["theta_1"] - s["theta_2"]) ** 2)
-    first = list(d.accelerations.values())[0]
+    first = next(iter(d.accelerations.values()))
     assert sp.fraction(first)[1] == den
     # no larger than sympy.simplify(LagrangesMethod.rhs()) gives: 77 operations (SymPy 1.14)
     assert sum(sp.count_ops(e) for e in d.accelerations.values()) <= 77

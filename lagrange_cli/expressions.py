@@ -305,8 +305,8 @@ class _Builder:
             )
         before = code[:index].rstrip()[-1:]
         if (before.isalnum() or before in "_)") and (token[:1].isalnum() or token[:1] in "_("):
-            return offset, f"syntax error in expression at '{token}' (a missing '*'?)"
-        return offset, f"syntax error in expression at '{token}'"
+            return offset, f"syntax error in expression at '{_shorten(token)}' (a missing '*'?)"
+        return offset, f"syntax error in expression at '{_shorten(token)}'"
 
     # -- the walk --------------------------------------------------------------------------
     def visit(self, node: ast.AST, depth: int) -> sp.Expr:
@@ -327,7 +327,8 @@ class _Builder:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise _Fail(
                 self._offset(node),
-                f"'{segment}' cannot appear in an expression (numbers, names and functions only)",
+                f"'{_shorten(segment)}' cannot appear in an expression (numbers, names and"
+                " functions only)",
             )
         return _number(segment.replace("_", ""), self._offset(node))
 
@@ -364,7 +365,7 @@ class _Builder:
             if why:
                 raise _Fail(offset, why)
         hint = suggest(name, [*self.scope, *CONSTANTS])
-        raise _Fail(offset, f"undefined name '{name}'{hint}")
+        raise _Fail(offset, f"undefined name '{_shorten(name, 64)}'{hint}")
 
     def visit_UnaryOp(self, node: ast.UnaryOp, depth: int) -> sp.Expr:
         if isinstance(node.op, ast.USub):
@@ -507,7 +508,7 @@ class _Builder:
             hint = suggest(name, [*FUNCTIONS, "diff"])
             if not hint:
                 hint = f" (the functions are {', '.join(FUNCTIONS)} and diff)"
-            raise _Fail(offset, f"unsupported function '{name}'{hint}")
+            raise _Fail(offset, f"unsupported function '{_shorten(name, 64)}'{hint}")
         function, arity = FUNCTIONS[name]
         if len(node.args) != arity:
             plural = "s" if arity != 1 else ""
@@ -574,14 +575,23 @@ def _magnitude(number: sp.Expr) -> float:
 def _number(text: str, offset: int) -> sp.Expr:
     match = _NUMBER.match(text)
     if not match or not (match.group(1) or match.group(2)):
-        raise _Fail(offset, f"unsupported number '{text}' (write decimal numbers, like 0.5 or 1e3)")
+        shown = _shorten(text)
+        raise _Fail(
+            offset, f"unsupported number '{shown}' (write decimal numbers, like 0.5 or 1e3)"
+        )
     digits = len(match.group(1)) + len(match.group(2))
     if digits > MAX_DIGITS:
         raise _Fail(offset, f"number has more than {MAX_DIGITS} digits")
-    if match.group(3) is not None and abs(int(match.group(3))) > MAX_EXPONENT:
+    exponent = match.group(3)
+    if exponent is not None and (len(exponent) > 5 or abs(int(exponent)) > MAX_EXPONENT):
         raise _Fail(offset, f"number's exponent is larger than {MAX_EXPONENT}")
     value = Fraction(text)  # exact: 0.5 is 1/2, so output shows 1/2, not 0.5
     return sp.Rational(value.numerator, value.denominator)
+
+
+def _shorten(text: str, limit: int = 24) -> str:
+    """``text`` for a message: long literals are cut, so that an error stays one short line."""
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def _check_characters(text: str) -> None:

@@ -281,7 +281,8 @@ class _Validator:
                     hint = " (docs/system-file.md lists the keys of a system file)"
                 elif not hint:
                     hint = f" (expected {_names(keys)})"
-                self.fail(key_node, f"unknown {what} '{name}'{hint}")
+                shown = name if len(name) <= 64 else name[:61] + "..."
+                self.fail(key_node, f"unknown {what} '{shown}'{hint}")
                 continue
             out[name] = value
         for k in keys:

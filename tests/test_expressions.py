@@ -280,6 +280,10 @@ def test_division_by_zero_and_values_that_are_not_real(text: str, message: str) 
         ("x + " + "9" * 5000, "5: error: number has more than 40 digits"),
         ("0." + "1" * 40, "1: error: number has more than 40 digits"),
         ("1e101*x", "1: error: number's exponent is larger than 100"),
+        ("x*1e" + "9" * 5000, "3: error: number's exponent is larger than 100"),
+        ("0x" + "f" * 5000, "1: error: unsupported number '0xfffffffffffffffffff...' (write"
+                            " decimal numbers, like 0.5 or 1e3)"),
+        ("a" * 5000, "1: error: undefined name '" + "a" * 61 + "...'"),
         ("1e-101*x", "1: error: number's exponent is larger than 100"),
         ("exp(1000)", "1: error: number is too large (beyond floating point range)"),
         ("x*exp(exp(exp(100)))", "7: error: number is too large (beyond floating point range)"),

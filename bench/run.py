@@ -92,7 +92,11 @@ def _median(values: list[float]) -> float | None:
 
 def ours(family: str, n: int, repeat: int, timeout: float) -> dict[str, Any]:
     """Median CPU seconds per phase of our pipeline, its sizes and status."""
-    runs = [_child(["bench.worker", family, str(n)], timeout) for _ in range(repeat)]
+    runs: list[Run] = []
+    for _ in range(repeat):
+        runs.append(_child(["bench.worker", family, str(n)], timeout))
+        if runs[-1].timed_out is not None:
+            break
     done = [r.records for r in runs if r.timed_out is None and r.records]
     if not done:
         return {"timed_out": True}
@@ -118,7 +122,11 @@ def reference(
         args.append("--simplify")
         phases["simplify"] = simplify_timeout
         phases["simplify_ops"] = timeout
-    runs = [_child(args, timeout, phases) for _ in range(repeat)]
+    runs: list[Run] = []
+    for _ in range(repeat):  # a run that timed out is not repeated: it would time out again
+        runs.append(_child(args, timeout, phases))
+        if runs[-1].timed_out is not None:
+            break
     out: dict[str, Any] = {"timeouts": {}}
     for phase in ("form", "rhs", "simplify"):
         values = [r.records[phase]["cpu"] for r in runs if phase in r.records]

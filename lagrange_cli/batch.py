@@ -206,48 +206,78 @@ def _meta(system: Any) -> dict[str, Any]:
         "title": system.title or system.name,
         "coordinates": [latex_name(q.name) for q in system.coordinates],
         "notes": [],
+        "warnings": [],
     }
 
 
 def work(
-    job: Job, formats: Sequence[str], solve: str, timeout: float | None, derive: bool = True
+    job: Job,
+    formats: Sequence[str],
+    solve: str,
+    derive: bool = True,
+    strict_units: bool = False,
 ) -> Outcome:
-    """Load, derive and render ``job`` (or with ``derive=False`` only load it, for the index)."""
-    import faulthandler
+    """Load, check, derive and render ``job`` (``derive=False``: only load it, for the index).
 
+    The checks are those of ``lagrange derive``: the dimensional check (issue 7) when the file
+    declares units (or ``strict_units``); its warnings are kept in the outcome's meta.
+    """
     from .mechanics import derive as derive_system
     from .model import load_system
     from .render import render
+    from .units import enforce_units
 
-    timed = bool(timeout) and hasattr(signal, "setitimer")
-    if timed:
-        assert timeout is not None
-        previous = signal.signal(signal.SIGALRM, _on_alarm)
-        signal.setitimer(signal.ITIMER_REAL, timeout)
-        faulthandler.dump_traceback_later(
-            timeout + HARD_TIMEOUT_GRACE, exit=True, file=_devnull or sys.stderr
-        )
     try:
-        try:
-            system = load_system(job.source)
-            meta = _meta(system)
-            if not derive:
-                return Outcome(job, meta=meta)
-            derivation = derive_system(system, solve=solve)
-            meta["notes"] = list(derivation.notes)
-            outputs = {fmt: render(derivation, fmt, standalone=False) for fmt in formats}
-            return Outcome(job, outputs=outputs, meta=meta)
-        finally:
-            if timed:
-                signal.setitimer(signal.ITIMER_REAL, 0)
-                faulthandler.cancel_dump_traceback_later()
-                signal.signal(signal.SIGALRM, previous)
-    except _Timeout:
-        return Outcome(job, errors=(f"{job.source}: error: timed out after {timeout:g} s",))
+        system = load_system(job.source)
+        meta = _meta(system)
+        if not derive:
+            return Outcome(job, meta=meta)
+        meta["warnings"] = [str(d) for d in enforce_units(system, strict_units)]
+        derivation = derive_system(system, solve=solve)
+        meta["notes"] = list(derivation.notes)
+        outputs = {fmt: render(derivation, fmt, standalone=False) for fmt in formats}
+        return Outcome(job, outputs=outputs, meta=meta)
     except InputError as error:
         return Outcome(job, errors=tuple(str(d) for d in error.diagnostics))
     except (Exception, RecursionError, MemoryError) as error:
         return Outcome(job, errors=(_internal(job, error),))
+
+
+@dataclass(frozen=True)
+class Timed:
+    """A picklable worker: ``function(job)`` under a timer of ``timeout`` seconds (None: none).
+
+    SIGALRM raises :class:`_Timeout` wherever Python code runs; if it cannot (a long call in C,
+    or the signal blocked), ``faulthandler`` ends the process ``grace`` seconds later and
+    :func:`run_pool` reports the job as failed.
+    """
+
+    function: Callable[[Job], Outcome]
+    timeout: float | None = None
+    grace: float = HARD_TIMEOUT_GRACE
+
+    def __call__(self, job: Job) -> Outcome:
+        if not self.timeout or not hasattr(signal, "setitimer"):
+            return self.function(job)
+        import faulthandler
+
+        previous = signal.signal(signal.SIGALRM, _on_alarm)
+        try:
+            try:
+                signal.setitimer(signal.ITIMER_REAL, self.timeout)
+                faulthandler.dump_traceback_later(
+                    self.timeout + self.grace, exit=True, file=_devnull or sys.stderr
+                )
+                return self.function(job)
+            finally:
+                signal.setitimer(signal.ITIMER_REAL, 0)
+                faulthandler.cancel_dump_traceback_later()
+        except _Timeout:
+            return Outcome(
+                job, errors=(f"{job.source}: error: timed out after {self.timeout:g} s",)
+            )
+        finally:
+            signal.signal(signal.SIGALRM, previous)
 
 
 def _internal(job: Job, error: BaseException) -> str:
@@ -257,21 +287,22 @@ def _internal(job: Job, error: BaseException) -> str:
     )
 
 
-#: Files ``lagrange check`` runs on a loaded system after ``load_system`` (which parses and
-#: checks the schema, names and expressions). Each returns diagnostics (errors or warnings).
-#: Issue 7 (dimensional analysis) adds its check here.
+#: Further checks ``lagrange check`` runs on a loaded system, after ``load_system`` (parse,
+#: schema, names, expressions) and the dimensional check. Each returns diagnostics (errors or
+#: warnings); a new check that ``lagrange derive`` also makes belongs in :func:`work` as well.
 SYSTEM_CHECKS: list[Callable[[Any], Iterable[Diagnostic]]] = []
 
 
-def check_file(path: str) -> tuple[Diagnostic, ...]:
+def check_file(path: str, strict_units: bool = False) -> tuple[Diagnostic, ...]:
     """Validate the system file ``path`` without deriving it: its diagnostics (empty when ok)."""
     from .model import load_system
+    from .units import check_dimensions
 
     try:
         system = load_system(path)
     except InputError as error:
         return error.diagnostics
-    diagnostics: list[Diagnostic] = []
+    diagnostics = list(check_dimensions(system, strict_units))  # issue 7
     for run_check in SYSTEM_CHECKS:
         diagnostics.extend(run_check(system))
     return tuple(diagnostics)
@@ -332,7 +363,7 @@ def run_pool(jobs: Sequence[Job], worker: Worker, workers: int) -> Iterator[Outc
             except BrokenProcessPool:
                 broken.append(job)
                 continue
-            except Exception as error:
+            except (Exception, _Timeout) as error:
                 outcome = Outcome(job, errors=(_internal(job, error),))
             yield outcome
     except BaseException:
@@ -492,6 +523,8 @@ class Report:
         """A system whose outputs are written (``changed``: each path and whether it existed)."""
         assert outcome.meta is not None
         if not self.quiet:
+            for line in outcome.meta["warnings"]:
+                self.echo(line)
             for note in outcome.meta["notes"]:
                 self.echo(f"{outcome.job.source}: warning: {note}")
         self.files(changed)
@@ -543,6 +576,7 @@ class Settings:
     timeout: float | None = None
     check: bool = False
     diff: bool = False
+    strict_units: bool = False
     cache: Cache = field(default_factory=lambda: Cache(enabled=False))
 
 
@@ -551,7 +585,8 @@ def _keys(job: Job, settings: Settings) -> dict[str, str] | None:
         data = Path(job.source).read_bytes()
     except OSError:
         return None  # the worker reports it, in the usual form
-    options = {"solve": settings.solve}
+    # everything that changes an output, or whether there is one
+    options = {"solve": settings.solve, "strict_units": str(settings.strict_units)}
     return {fmt: make_key(data, job.source, fmt, options) for fmt in settings.formats}
 
 
@@ -574,11 +609,12 @@ def derive_all(
 ) -> Generator[Outcome, None, None]:
     """Outcomes of deriving ``jobs`` (and of only loading ``index_only``), as they finish."""
     full = functools.partial(
-        work, formats=settings.formats, solve=settings.solve, timeout=settings.timeout
+        work, formats=settings.formats, solve=settings.solve, strict_units=settings.strict_units
     )
     light = functools.partial(full, derive=False)
     only = frozenset(job.source for job in index_only)
-    yield from run_pool([*jobs, *index_only], _Dispatch(full, light, only), settings.jobs)
+    dispatch = _Dispatch(Timed(full, settings.timeout), Timed(light, settings.timeout), only)
+    yield from run_pool([*jobs, *index_only], dispatch, settings.jobs)
 
 
 @dataclass(frozen=True)

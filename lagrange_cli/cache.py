@@ -114,7 +114,7 @@ def _valid_meta(meta: object) -> bool:
     if not isinstance(meta, dict):
         return False
     strings = ("name", "title")
-    lists = ("coordinates", "notes")
+    lists = ("coordinates", "notes", "warnings")
     return (
         all(isinstance(meta.get(k), str) for k in strings)
         and all(

@@ -92,6 +92,7 @@ BATCH_HELP_EPILOG = (
     "outdir",
     required=True,
     type=click.Path(file_okay=False),
+    metavar="OUTDIR",
     help="Write OUTDIR/<name>.<ext>, mirroring sub-folders, plus index.md (and all.tex).",
 )
 @click.option(
@@ -100,6 +101,7 @@ BATCH_HELP_EPILOG = (
     default="latex,json",
     show_default=True,
     callback=_formats,
+    metavar="LIST",
     help="Comma-separated output formats: latex, json, markdown, text.",
 )
 @click.option(
@@ -107,6 +109,7 @@ BATCH_HELP_EPILOG = (
     "--jobs",
     type=click.IntRange(min=1),
     default=None,
+    metavar="N",
     help="Worker processes (default: the number of CPUs).",
 )
 @click.option(
@@ -138,6 +141,11 @@ BATCH_HELP_EPILOG = (
 @click.option("--check", is_flag=True, help="Write nothing; exit 1 if any output is out of date.")
 @click.option("--diff", is_flag=True, help="Like --check, and print unified diffs on stdout.")
 @click.option("--no-cache", is_flag=True, help="Derive every system, ignoring the cache.")
+@click.option(
+    "--strict-units",
+    is_flag=True,
+    help="A coordinate or parameter without a unit is an error (as for 'lagrange derive').",
+)
 @click.option("-q", "--quiet", is_flag=True, help="Only errors (and, with --check, stale files).")
 @click.option("-v", "--verbose", is_flag=True, help="Say what became of each file.")
 @report_errors
@@ -153,6 +161,7 @@ def batch(
     check: bool,
     diff: bool,
     no_cache: bool,
+    strict_units: bool,
     quiet: bool,
     verbose: bool,
 ) -> None:
@@ -187,6 +196,7 @@ def batch(
         timeout=timeout,
         check=check,
         diff=diff,
+        strict_units=strict_units,
         cache=Cache(enabled=not no_cache),
     )
     report = core.Report(progress.echo, check=check, verbose=verbose, quiet=quiet)
@@ -212,10 +222,17 @@ def batch(
 @click.command(epilog=EXIT_CODES_HELP)
 @click.argument("paths", nargs=-1, required=True, type=click.Path())
 @click.option("--exclude", multiple=True, metavar="GLOB", help="As for 'lagrange batch'.")
+@click.option(
+    "--strict-units",
+    is_flag=True,
+    help="A coordinate or parameter without a unit is an error (as for 'lagrange derive').",
+)
 @click.option("-v", "--verbose", is_flag=True, help="Name each file that passes.")
 @report_errors
-def check(paths: tuple[str, ...], exclude: tuple[str, ...], verbose: bool) -> None:
-    """Validate system files without deriving them: parse, schema, names and expressions.
+def check(
+    paths: tuple[str, ...], exclude: tuple[str, ...], strict_units: bool, verbose: bool
+) -> None:
+    """Validate system files without deriving them: parse, schema, names, expressions, units.
 
     Folders are searched for *.yaml and *.yml. Every error is printed as
     FILE:LINE:COL: error: message; the exit status is 2 if any file has an error. Made for
@@ -225,7 +242,7 @@ def check(paths: tuple[str, ...], exclude: tuple[str, ...], verbose: bool) -> No
 
     bad = False
     for job in core.discover(paths, exclude):
-        diagnostics = core.check_file(job.source)
+        diagnostics = core.check_file(job.source, strict_units)
         for diagnostic in diagnostics:
             click.echo(str(diagnostic), err=True)
         if any(d.severity == "error" for d in diagnostics):

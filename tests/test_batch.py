@@ -219,6 +219,41 @@ def test_a_failed_system_keeps_its_old_outputs_and_the_old_index(src: Path, tmp_
     assert tree(out) == before
 
 
+UNITS = """\
+coordinates:
+  x: {unit: m}
+parameters:
+  m: {value: 1, unit: kg}
+  k: {value: 1}
+particles:
+  a: {mass: m, position: [x]}
+potential: k*x**2/2
+"""
+
+
+def test_the_dimensional_check_of_derive_applies(tmp_path: Path) -> None:
+    src = tmp_path / "systems"
+    src.mkdir()
+    (src / "warn.yaml").write_text(UNITS)
+    wrong = UNITS.replace("k: {value: 1}", "k: {value: 1, unit: N/m}") + "  + m*x\n"
+    (src / "wrong.yaml").write_text(wrong)
+    out = tmp_path / "out"
+    code, _, stderr = run("batch", str(src), "-o", str(out))
+    derive_warn = CliRunner().invoke(main, ["derive", str(src / "warn.yaml")])
+    derive_wrong = CliRunner().invoke(main, ["derive", str(src / "wrong.yaml")])
+    assert derive_wrong.exit_code == 2
+    assert code == 1
+    assert stderr == derive_warn.stderr + derive_wrong.stderr + "1 derived, 1 failed, 0 unchanged\n"
+    assert "warn.yaml:5:3: warning: parameter 'k' has no unit" in stderr
+    assert "wrong.yaml:9:5: error: term 'm*x' of potential has dimension mass*length" in stderr
+    # the warning is shown again when the outputs come from the cache; --strict-units is an error
+    code, _, stderr = run("batch", str(src / "warn.yaml"), "-o", str(out))
+    assert (code, stderr) == (0, derive_warn.stderr + "0 derived, 0 failed, 1 unchanged\n")
+    code, _, stderr = run("batch", str(src / "warn.yaml"), "-o", str(out), "--strict-units")
+    assert code == 1
+    assert "warn.yaml:5:3: error: parameter 'k' has no unit" in stderr
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
@@ -457,7 +492,7 @@ def test_a_valid_looking_entry_with_the_wrong_shape_is_ignored(tmp_path: Path) -
     from lagrange_cli.cache import Cache, Entry
 
     cache = Cache(tmp_path)
-    meta = {"name": "a", "title": "A", "coordinates": ["x"], "notes": []}
+    meta = {"name": "a", "title": "A", "coordinates": ["x"], "notes": [], "warnings": []}
     cache.put("k" * 64, Entry("text\n", meta))
     assert cache.get("k" * 64) == Entry("text\n", meta)
     path = cache.path("k" * 64)
@@ -508,7 +543,7 @@ def test_shard_check_against_a_full_run(src: Path, tmp_path: Path) -> None:
 
 
 def _chain(n: int) -> str:
-    """A planar n-link pendulum: with --solve always, n = 4 takes minutes."""
+    """A planar n-link pendulum: with --solve always, n = 8 takes minutes."""
     lines = [f"coordinates: [{', '.join(f'q{i}' for i in range(1, n + 1))}]", "parameters: [g]"]
     lines.append("definitions:")
     for i in range(1, n + 1):
@@ -520,20 +555,54 @@ def _chain(n: int) -> str:
     return "\n".join(lines) + "\n"
 
 
-def test_a_system_over_the_timeout_fails_and_the_run_goes_on(tmp_path: Path) -> None:
-    src = tmp_path / "systems"
-    src.mkdir()
-    (src / "fall.yaml").write_text(FALL)
-    (src / "slow.yaml").write_text(_chain(4))
+def test_systems_over_the_timeout_fail(src: Path, tmp_path: Path) -> None:
     out = tmp_path / "out"
-    code, _, stderr = run(
-        "batch", str(src), "-o", str(out), "--solve", "always", "--timeout", "3", "-j", "2"
-    )
+    code, _, stderr = run("batch", str(src), "-o", str(out), "--timeout", "0.001", "-j", "2")
     assert code == 1
-    assert stderr == (
-        f"{src / 'slow.yaml'}: error: timed out after 3 s\n1 derived, 1 failed, 0 unchanged\n"
-    )
-    assert (out / "fall.json").exists() and not (out / "slow.json").exists()
+    sources = [src / "fall.yml", src / "mech" / "oscillator.yaml", src / "pendulum.yaml"]
+    assert stderr.splitlines() == [
+        *(f"{source}: error: timed out after 0.001 s" for source in sources),
+        "0 derived, 3 failed, 0 unchanged",
+    ]
+    assert not out.exists()
+
+
+def _fake(job: batch.Job) -> batch.Outcome:
+    return batch.Outcome(job, outputs={"json": job.rel + "\n"}, meta={"notes": []})
+
+
+def sleepy(job: batch.Job) -> batch.Outcome:
+    """A worker that takes a minute on system 'slow' (imported by the pool's workers)."""
+    if job.rel == "slow":
+        time.sleep(60)
+    return _fake(job)
+
+
+def stubborn(job: batch.Job) -> batch.Outcome:
+    """Like sleepy, but where SIGALRM cannot interrupt it."""
+    if job.rel == "slow":
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGALRM})
+        time.sleep(60)
+    return _fake(job)
+
+
+@pytest.mark.parametrize(
+    ("worker", "message"),
+    [
+        (sleepy, "timed out after 0.5 s"),
+        (
+            stubborn,
+            "the worker process died (a crash, or it ran past --timeout where it could not be"
+            " interrupted)",
+        ),
+    ],
+)
+def test_a_system_over_the_timeout_fails_and_the_others_go_on(worker: Any, message: str) -> None:
+    jobs = [batch.Job(name, f"{name}.yaml") for name in ("a", "b", "slow", "c", "d")]
+    outcomes = {o.job.rel: o for o in batch.run_pool(jobs, batch.Timed(worker, 0.5, 0.5), 2)}
+    assert set(outcomes) == {"a", "b", "slow", "c", "d"}
+    assert outcomes["slow"].errors == (f"slow.yaml: error: {message}",)
+    assert all(outcomes[name].outputs == {"json": f"{name}\n"} for name in "abcd")
 
 
 def crash_on_b(job: batch.Job) -> batch.Outcome:
@@ -597,7 +666,7 @@ def test_sigterm_stops_the_run_and_its_workers(tmp_path: Path) -> None:
     src = tmp_path / "systems"
     src.mkdir()
     (src / "fall.yaml").write_text(FALL)
-    (src / "slow.yaml").write_text(_chain(4))
+    (src / "slow.yaml").write_text(_chain(8))
     out = tmp_path / "out"
     command = [sys.executable, "-m", "lagrange_cli", "batch", str(src), "-o", str(out)]
     process = subprocess.Popen(

@@ -114,6 +114,29 @@ def test_every_example_in_systems_passes() -> None:
     assert (code, err) == (0, "")
 
 
+def test_the_dimensional_check_is_made(tmp_path: Path) -> None:
+    good = tmp_path / "units.yaml"
+    good.write_text(
+        GOOD.replace("[x]\n", "\n  x: {unit: m}\n", 1).replace(
+            "[m, k]", "{m: {unit: kg}, k: {unit: N/m}}"
+        )
+    )
+    assert run("check", str(good)) == (0, "", "")
+    wrong = tmp_path / "wrong.yaml"
+    wrong.write_text(good.read_text().replace("k*x**2/2", "k*x**2/2 + m*x"))
+    code, _, err = run("check", str(wrong))
+    assert code == 2
+    assert err == CliRunner().invoke(main, ["derive", str(wrong)]).stderr
+    assert err.startswith(f"{wrong}:6:23: error: term 'm*x' of potential has dimension mass*length")
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(GOOD)
+    assert run("check", str(plain)) == (0, "", "")
+    code, _, err = run("check", "--strict-units", str(good), str(plain))
+    assert code == 2
+    assert err.startswith(f"{plain}:1:")
+    assert err == CliRunner().invoke(main, ["derive", "--strict-units", str(plain)]).stderr
+
+
 def test_extra_checks_run_after_loading(files: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """The place where issue 7's dimensional check plugs in."""
 

@@ -82,6 +82,7 @@ LAZY_COMMANDS: dict[str, str] = {
     "simulate": "lagrange_cli.cli_simulate:simulate",
     "codegen": "lagrange_cli.cli_simulate:codegen",
     "animate": "lagrange_cli.cli_simulate:animate",
+    "modes": "lagrange_cli.cli_modes:modes",
 }
 
 
@@ -150,6 +151,18 @@ def main(traceback: bool) -> None:
     is_flag=True,
     help="A step-by-step transcript: velocities, energies, each derivative (docs/steps.md).",
 )
+@click.option(
+    "--hamiltonian",
+    is_flag=True,
+    help="Also the momenta, the Hamiltonian H(q, p, t) and Hamilton's equations.",
+)
+@click.option(
+    "--form",
+    type=click.Choice(["accelerations", "mass-matrix"]),
+    default="accelerations",
+    show_default=True,
+    help="Solved accelerations, or M(q) q̈ = F(q, q̇, t) (a matrix in LaTeX).",
+)
 @report_errors
 def derive(
     file: str,
@@ -160,6 +173,8 @@ def derive(
     output: str | None,
     strict_units: bool = False,
     steps: bool = False,
+    hamiltonian: bool = False,
+    form: str = "accelerations",
 ) -> None:
     """Derive the Lagrangian, Euler–Lagrange equations and accelerations of FILE.
 
@@ -174,6 +189,10 @@ def derive(
             raise click.UsageError("--standalone goes with LaTeX output (--latex)")
         fmt = "latex"
     fmt = fmt or "text"
+    if form == "mass-matrix":  # issue 5: M q̈ = F instead of the solved accelerations
+        if solve == "always":
+            raise click.UsageError("--form mass-matrix contradicts --solve always")
+        solve = "never"
 
     from .mechanics import derive as derive_system
     from .model import load_system
@@ -193,7 +212,10 @@ def derive(
 
         text = render_steps(derivation, fmt, standalone=standalone)
     else:
-        text = render(derivation, fmt, standalone=standalone)
+        from .conserved import derive_sections  # issue 5: conserved quantities, Hamiltonian
+
+        sections = derive_sections(derivation, fmt, hamiltonian=hamiltonian)
+        text = render(derivation, fmt, standalone=standalone, sections=sections)
     emit(text, output)
 
 

@@ -168,7 +168,14 @@ def section(report: Report, d: Derivation, fmt: str) -> Any:
     rows = []
     notes = []
     for c in report.quantities:
-        rows.append((show_name(c.name, style), show(c.expression, style)))
+        rhs = show(c.expression, style)
+        if style == "latex":  # LaTeX has no room for notes: a short reason beside the value
+            if c.kind == "momentum":
+                rhs += f" \\qquad \\text{{(}}{show_name(c.name[2:], style)}\\text{{ cyclic)}}"
+            elif c.equals_total_energy is not None:
+                relation = "=" if c.equals_total_energy else "\\neq"
+                rhs += f" \\qquad \\text{{(energy function, }} h {relation} T + U\\text{{)}}"
+        rows.append((show_name(c.name, style), rhs))
         label = "h" if c.name == "h" else "p_" + unicode_name(c.name[2:])
         notes.append(f"{label}: {_pretty(c.reason, d)}")
     if not report.quantities:
@@ -205,3 +212,15 @@ def _pretty(text: str, d: Derivation) -> str:
         return word
 
     return re.sub(r"\b[A-Za-z][A-Za-z0-9_]*\b", lambda m: letters(m.group(0)), text)
+
+
+def derive_sections(d: Derivation, fmt: str, *, hamiltonian: bool = False) -> list[Any]:
+    """What issue 5 adds to ``lagrange derive``: the Hamiltonian (with ``--hamiltonian``) and
+    the conserved quantities (always), as :class:`render.Section` objects for ``fmt``."""
+    out = []
+    if hamiltonian:
+        from . import hamiltonian as legendre
+
+        out.append(legendre.section(legendre.hamiltonian(d), fmt))
+    out.append(section(conserved_quantities(d), d, fmt))
+    return out

@@ -274,6 +274,27 @@ def _mass_matrix_entries(d: Derivation) -> list[tuple[str, sp.Expr]]:
     return out
 
 
+def _mass_matrix_equation(d: Derivation) -> str:
+    r"""``M q̈ = F (+ Aᵀ λ)`` as one ``pmatrix`` row, for ``--form mass-matrix`` (issue 5)."""
+
+    def column(items: Sequence[str]) -> str:
+        return "\\begin{pmatrix} " + " \\\\ ".join(items) + " \\end{pmatrix}"
+
+    n = d.state.n
+    rows = [" & ".join(latex_expr(d.mass_matrix[i, k]) for k in range(n)) for i in range(n)]
+    lhs = column(rows) + " " + column([latex_name(a.name) for a in d.state.qdd])
+    rhs = column([latex_expr(f) for f in d.forcing])
+    if d.multipliers:
+        transposed = [
+            " & ".join(latex_expr(d.constraint_jacobian[j, i]) for j in range(len(d.multipliers)))
+            for i in range(n)
+        ]
+        rhs += (
+            " + " + column(transposed) + " " + column([latex_name(m.name) for m in d.multipliers])
+        )
+    return f"{lhs} &= {rhs}"
+
+
 def _lead(d: Derivation, i: int) -> tuple[sp.Symbol, ...]:
     """The accelerations, equation ``i``'s own first: the order its terms are read in."""
     own = d.state.qdd[i]
@@ -327,8 +348,11 @@ def _latex_rows(d: Derivation, sections: Sequence[Section] = ()) -> list[str]:
             + ", ".join(latex_name(q.name) for q in d.state.q)
             + ")$:}"
         )
-        rows += [f"M_{{{idx}}} &= {latex_expr(e)}" for idx, e in _mass_matrix_entries(d)]
-        rows += [f"F_{{{i + 1}}} &= {latex_expr(e)}" for i, e in enumerate(d.forcing)]
+        if d.solve_status == "not requested":  # --form mass-matrix: the matrix equation
+            rows.append(_mass_matrix_equation(d))
+        else:
+            rows += [f"M_{{{idx}}} &= {latex_expr(e)}" for idx, e in _mass_matrix_entries(d)]
+            rows += [f"F_{{{i + 1}}} &= {latex_expr(e)}" for i, e in enumerate(d.forcing)]
     for section in sections:
         if section.rows:
             rows.append(f"\\intertext{{{_latex_escape(section.title)}:}}")
@@ -465,6 +489,8 @@ def render_markdown(d: Derivation, sections: Sequence[Section] = ()) -> str:
         parts += ["## Mass-matrix form $M\\ddot{q} = F$", ""]
         rows = [f"M_{{{idx}}} &= {latex_expr(e)}" for idx, e in _mass_matrix_entries(d)]
         rows += [f"F_{{{i + 1}}} &= {latex_expr(e)}" for i, e in enumerate(d.forcing)]
+        if d.solve_status == "not requested":  # --form mass-matrix: the matrix equation
+            rows = [_mass_matrix_equation(d)]
         parts += [_md_block(rows), ""]
     for section in sections:
         parts += [f"## {section.title}", ""]

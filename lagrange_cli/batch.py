@@ -188,7 +188,7 @@ def _init_worker() -> None:
         # A pool's workers outlive a killed parent (kill -9): end with it instead.
         sentinel = parent.sentinel
         threading.Thread(target=_exit_with_parent, args=(sentinel,), daemon=True).start()
-    from . import mechanics, model, render  # noqa: F401
+    from . import mechanics, model, render, units  # noqa: F401
 
 
 def _exit_with_parent(sentinel: int) -> None:
@@ -344,49 +344,70 @@ def run_pool(jobs: Sequence[Job], worker: Worker, workers: int) -> Iterator[Outc
     """Run ``worker`` on every job in a process pool; outcomes in the order they finish.
 
     A job whose worker process dies (a crash, or past the hard timeout) breaks the pool; the
-    jobs that had not finished are then run again one at a time, each in its own process, so
-    that only the culprit is reported failed.
+    jobs that had not finished are then run again each in a process of its own (``workers`` at
+    a time), so that only the culprit is reported failed.
     """
     if not jobs:
         return
     from concurrent.futures import as_completed
-    from concurrent.futures.process import BrokenProcessPool
 
     broken: list[Job] = []
     executor = _executor(max(1, min(workers, len(jobs))))
     try:
         futures: dict[Future[Outcome], Job] = {executor.submit(worker, job): job for job in jobs}
         for future in as_completed(futures):
-            job = futures[future]
-            try:
-                outcome = future.result()
-            except BrokenProcessPool:
-                broken.append(job)
-                continue
-            except (Exception, _Timeout) as error:
-                outcome = Outcome(job, errors=(_internal(job, error),))
-            yield outcome
+            outcome = _result(future, futures[future])
+            if outcome is None:
+                broken.append(futures[future])
+            else:
+                yield outcome
     except BaseException:
         _stop(executor)
         raise
     executor.shutdown(wait=True)
-    for job in sorted(broken):
-        executor = _executor(1)
-        try:
-            outcome = executor.submit(worker, job).result()
-        except BrokenProcessPool:
-            outcome = Outcome(
-                job,
-                errors=(
-                    f"{job.source}: error: the worker process died (a crash, or it ran past"
-                    " --timeout where it could not be interrupted)",
-                ),
-            )
-        except BaseException:
+    yield from _isolated(sorted(broken), worker, workers)
+
+
+def _isolated(jobs: Sequence[Job], worker: Worker, workers: int) -> Iterator[Outcome]:
+    """Run each job in a one-process pool of its own, ``workers`` at a time."""
+    from concurrent.futures import FIRST_COMPLETED, wait
+
+    pending = list(jobs)
+    running: dict[Future[Outcome], tuple[Job, ProcessPoolExecutor]] = {}
+    try:
+        while pending or running:
+            while pending and len(running) < max(1, workers):
+                job = pending.pop(0)
+                executor = _executor(1)
+                running[executor.submit(worker, job)] = (job, executor)
+            done, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in done:
+                job, executor = running.pop(future)
+                executor.shutdown(wait=True)
+                outcome = _result(future, job)
+                yield outcome or Outcome(
+                    job,
+                    errors=(
+                        f"{job.source}: error: the worker process died (a crash, or it ran past"
+                        " --timeout where it could not be interrupted)",
+                    ),
+                )
+    except BaseException:
+        for _, executor in running.values():
             _stop(executor)
-            raise
-        executor.shutdown(wait=True)
-        yield outcome
+        raise
+
+
+def _result(future: Future[Outcome], job: Job) -> Outcome | None:
+    """The outcome of a finished future; None when its worker process died."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    try:
+        return future.result()
+    except BrokenProcessPool:
+        return None
+    except (Exception, _Timeout) as error:
+        return Outcome(job, errors=(_internal(job, error),))
 
 
 # --- the index ----------------------------------------------------------------------------

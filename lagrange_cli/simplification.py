@@ -141,8 +141,9 @@ def quotient(ring: Ring, num: Poly, den: Poly, budget: Budget | None = None) -> 
     together = n_expr / d_expr
     if large:
         return together
-    if not any(f.is_Add for f in sp.Mul.make_args(d_expr)):
-        # a single-term denominator such as sin(θ)**2: look for a common trigonometric factor
+    if not any(_varying_sum(f, ring) for f in sp.Mul.make_args(d_expr)):
+        # a single-term denominator such as sin(θ)**2 (times parameters): look for a common
+        # trigonometric factor, and a common polynomial in the parameters
         size = ops(n_expr) + ops(d_expr)
         if size > CANCEL_BUDGET:
             if budget is not None:
@@ -155,6 +156,11 @@ def quotient(ring: Ring, num: Poly, den: Poly, budget: Budget | None = None) -> 
             alternative = _numerator(r, r.poly(n2)) / readable(r, r.poly(d2))
             return smallest([together, alternative])
     return together
+
+
+def _varying_sum(factor: sp.Expr, ring: Ring) -> bool:
+    base = factor.as_base_exp()[0]
+    return bool(base.is_Add and base.free_symbols & ring.state)
 
 
 def _numerator(ring: Ring, p: Poly, budget: Budget | None = None) -> sp.Expr:

@@ -505,6 +505,9 @@ class Ring:
         parts = []
         for prim, members in buckets.items():
             poly_expr = self._parameter_polynomial(prim)
+            if poly_expr.could_extract_minus_sign():  # g*x*(m_1 - m_2), not -g*x*(-m_1 + m_2)
+                poly_expr = self._parameter_polynomial(tuple((-c, m) for c, m in prim))
+                members = [(-cc, cm, state, trig) for cc, cm, state, trig in members]
             inner = sp.Add(
                 *[
                     _rational(cc) * self._mono_expr(_merge_mono(cm, state)) * self._trig_expr(trig)
@@ -569,13 +572,15 @@ class Ring:
         changed = False
         for u in sorted(halves):
             double = tuple((i, x * 2) for i, x in u)
-            for option in _OPTIONS:
-                candidate = _rewrite(current, double, u, option)
-                if candidate is None:
-                    continue
-                n = _ops(self.format(candidate)) if candidate else 0
-                if n <= best_ops:
-                    current, best_ops, changed = candidate, n, True
+            for group in (("sin2", "cos2"), ("sincos",)):  # cos 2u one way, sin 2u the other
+                base = current
+                for option in group:
+                    candidate = _rewrite(base, double, u, option)
+                    if candidate is None:
+                        continue
+                    n = _ops(self.format(candidate)) if candidate else 0
+                    if n <= best_ops:
+                        current, best_ops, changed = candidate, n, True
         return current if changed else None
 
 

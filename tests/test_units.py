@@ -556,3 +556,26 @@ def test_a_sum_inside_a_product_learns_its_dimension_from_the_product() -> None:
         "s.yaml:4:32: error: term 'm' of the sum 'x/y + x + m + x' has dimension mass;"
         " most terms have length",
     ]
+
+
+def test_check_command_runs_the_dimensional_check(tmp_path: Path) -> None:
+    path = DATA / "post_pendulum.yaml"
+    result = CliRunner().invoke(main, ["check", str(path)])
+    assert result.exit_code == 2
+    assert result.stdout == ""
+    assert result.stderr.startswith(
+        f"{path}:11:12: error: term 'm*g*cos(theta)' of potential has dimension"
+    )
+    partial = write(tmp_path, PARTIAL)
+    result = CliRunner().invoke(main, ["check", partial])
+    assert result.exit_code == 0
+    assert result.stderr.count(": warning: ") == 2
+    result = CliRunner().invoke(main, ["check", "--strict-units", partial])
+    assert result.exit_code == 2
+    assert result.stderr.count(": error: ") == 2
+
+
+def test_check_strict_units_passes_on_every_example() -> None:
+    result = CliRunner().invoke(main, ["check", "--strict-units", str(SYSTEMS)])
+    assert result.exit_code == 0, result.stderr
+    assert result.stderr == ""

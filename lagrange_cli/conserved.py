@@ -25,6 +25,8 @@ from .simplification import ops, tidy
 
 #: Expressions larger than this are not simplified here (shown as they are, or not decided).
 TIDY_BUDGET = 3_000
+#: Only below this size of L is a coordinate that appears in it tested for ∂L/∂q = 0 anyway.
+CYCLIC_BUDGET = 200
 
 
 @dataclass(frozen=True)
@@ -67,8 +69,10 @@ def conserved_quantities(d: Derivation) -> Report:
     L = d.lagrangian
     found: list[Conserved] = []
     remarks: list[str] = []
+    small = ops(L) <= CYCLIC_BUDGET
     for i, (q, v) in enumerate(zip(s.q, s.qd, strict=True)):
-        if q in L.free_symbols and _is_zero(sp.diff(L, q)) is not True:
+        # L is tidied: a coordinate still in a large L is taken to be really there.
+        if q in L.free_symbols and not (small and _is_zero(sp.diff(L, q))):
             continue
         blockers = []
         if system.forces[i] != 0:
@@ -136,24 +140,25 @@ def _energy(d: Derivation) -> tuple[Conserved | None, str]:
 
 
 def _is_total_energy(d: Derivation) -> bool | None:
-    """Whether h = T + U: T homogeneous quadratic in the velocities and U free of them."""
+    """Whether h = T + U: T a homogeneous quadratic form in the velocities, U free of them.
+
+    Cheap tests only: T is quadratic when M = ∂²T/∂q̇² has no velocities; it has no part of
+    degree 0 when T(q, 0, t) = 0, and none of degree 1 when T(q, −q̇, t) = T(q, q̇, t), which
+    SymPy sees without expanding because (−a)(−b) = ab and (−a)² = a² are automatic.
+    """
     s = d.state
     velocities = set(s.qd)
     if d.potential.free_symbols & velocities:
         return False
+    if d.mass_matrix.free_symbols & velocities:
+        return False
     T = d.kinetic
-    try:
-        degree = sp.Poly(T, *s.qd).total_degree() if ops(T) <= 4 * TIDY_BUDGET else None
-    except sp.PolynomialError:
+    degree0 = _is_zero(T.xreplace({v: sp.S.Zero for v in s.qd}))
+    odd = T - T.xreplace({v: -v for v in s.qd})
+    degree1 = True if odd == 0 else _is_zero(odd)
+    if degree0 is False or degree1 is False:
         return False
-    if degree is not None and degree > 2:
-        return False
-    at_rest = {v: 0 for v in s.qd}
-    checks = [T.xreplace(at_rest), *(sp.diff(T, v).xreplace(at_rest) for v in s.qd)]
-    results = [_is_zero(c) for c in checks]
-    if any(r is False for r in results):
-        return False
-    if degree is None or any(r is None for r in results):
+    if degree0 is None or degree1 is None:
         return None
     return True
 

@@ -29,8 +29,10 @@ import sympy as sp
 from .mechanics import Derivation
 from .simplification import expand, ops, tidy, tidy_ratio
 
-#: Past this many coordinates, or this size of M, the Legendre transform is not attempted.
-MAX_COORDINATES = 6
+#: Past this many coordinates (a diagonal M: MAX_DIAGONAL), or this size of M, the Legendre
+#: transform is not attempted: M⁻¹ of a full 6×6 trigonometric matrix takes minutes.
+MAX_COORDINATES = 4
+MAX_DIAGONAL = 40
 INVERSE_BUDGET = 3_000
 #: Hamilton's equations for ṗ are tidied only below this size (cancelling is superlinear).
 TIDY_BUDGET = 6_000
@@ -62,8 +64,12 @@ def hamiltonian(d: Derivation) -> Hamiltonian:
     momenta = tuple(momentum_symbol(q) for q in s.q)
     p_of_v = tuple(tidy(sp.diff(L, v)) for v in s.qd)
     base = Hamiltonian(d, momenta, p_of_v)
-    if n > MAX_COORDINATES or sum(ops(e) for e in d.mass_matrix) > INVERSE_BUDGET:
-        return _with_note(base, "the system is large: the Legendre transform was not attempted")
+    limit = MAX_DIAGONAL if d.mass_matrix.is_diagonal() else MAX_COORDINATES
+    if n > limit or sum(ops(e) for e in d.mass_matrix) > INVERSE_BUDGET:
+        return _with_note(
+            base,
+            f"the system is large ({n} coordinates): the Legendre transform was not attempted",
+        )
     M = sp.Matrix(d.mass_matrix)
     extras = [
         f - sp.diff(d.system.dissipation, v) for f, v in zip(d.system.forces, s.qd, strict=True)

@@ -15,7 +15,8 @@ of a multiplication. What remains is layout, chosen by operation count among a f
   common sine/cosine factors cancelled by ``sympy.cancel`` when the denominator is a single term.
 
 Budgets are sizes, never times, so output is the same on every machine: past
-:data:`LAYOUT_BUDGET` terms only the first layout is built (no candidates are compared); past
+:data:`COMPARE_BUDGET` terms an equation or numerator gets one layout (no candidates compared);
+past :data:`LAYOUT_BUDGET` terms double angles are not searched either; past
 :data:`CANCEL_BUDGET` operations ``sympy.cancel`` is not tried. :class:`Budget` records when a
 limit was hit, and :func:`lagrange_cli.mechanics.derive` reports it in ``Derivation.notes``.
 """

@@ -200,3 +200,15 @@ def test_families_write_loadable_files(family: str, tmp_path: object) -> None:
     system = load_system(path)
     assert system.state.n == (4 if family == "cart" else 3)
     assert dict(system.initial)
+
+
+def test_expansion_budget_falls_back_to_the_mass_matrix_form(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from lagrange_cli import mechanics
+
+    monkeypatch.setattr(mechanics, "EXPANSION_BUDGET", 5)
+    d = derive(parse_system(families.chain(3)), solve="always")
+    assert d.solve_status == "skipped" and d.accelerations is None
+    assert any("budget 5" in note for note in d.notes), d.notes
+    assert d.mass_matrix.shape == (3, 3)

@@ -182,10 +182,10 @@ def section(report: Report, d: Derivation, fmt: str) -> Any:
                 rhs += f" \\qquad \\text{{(energy function, }} h {relation} T + U\\text{{)}}"
         rows.append((show_name(c.name, style), rhs))
         label = "h" if c.name == "h" else "p_" + unicode_name(c.name[2:])
-        notes.append(f"{label}: {_pretty(c.reason, d)}")
+        notes.append(f"{label}: {letters(c.reason, d)}")
     if not report.quantities:
         notes.append("None found.")
-    notes += [_pretty(r, d) + "." for r in report.remarks]
+    notes += [letters(r, d) + "." for r in report.remarks]
     json = {
         "conserved": [
             {
@@ -201,8 +201,8 @@ def section(report: Report, d: Derivation, fmt: str) -> Any:
     return Section("Conserved quantities", rows=tuple(rows), text_notes=tuple(notes), json=json)
 
 
-def _pretty(text: str, d: Derivation) -> str:
-    """A reason with coordinate names as letters (θ for theta), for text and Markdown."""
+def letters(text: str, d: Derivation) -> str:
+    """``text`` with the coordinate names in it as letters (θ for theta), for text and Markdown."""
     import re
 
     from .render import unicode_name

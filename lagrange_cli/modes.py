@@ -62,6 +62,7 @@ class Equilibrium:
     condition: tuple[sp.Expr, ...] = ()  # stable where all of these are positive
     neutral: tuple[sp.Symbol, ...] = ()  # coordinates whose row and column of K₀ vanish
     found: str = "symbolic"  # how the point was found: "symbolic", "numeric" or "given"
+    singular: bool = False  # M(q₀) is singular: a coordinate singularity (l = 0 in polar form)
 
 
 @dataclass(frozen=True)
@@ -288,6 +289,7 @@ def _order(problem: _Problem, e: Equilibrium) -> tuple[Any, ...]:
         position = (0.0, tuple(str(e.point[x]) for x in names))
     return (
         STABILITY.index(e.stability),
+        e.singular,
         float(f"{energy.real:.9g}") if energy is not None else 0.0,
         *position,
     )
@@ -467,7 +469,21 @@ def _classify(
         condition=condition,
         neutral=neutral,
         found=found,
+        singular=_singular_mass(problem, full),
     )
+
+
+def _singular_mass(problem: _Problem, point: Mapping[sp.Symbol, sp.Expr]) -> bool:
+    """Whether M(q₀) is singular (symbolically up to 4 coordinates, else numerically)."""
+    M = problem.M.xreplace(dict(point))
+    if M.rows <= SOLVE_COORDINATES:
+        return bool(tidy(M.det(method="berkowitz")) == 0)
+    numbers = _numeric_matrix(problem, M)
+    if numbers is None:
+        return False
+    import numpy as np
+
+    return bool(np.linalg.matrix_rank(numbers) < M.rows)
 
 
 def _definiteness(problem: _Problem, K: sp.Matrix) -> tuple[str, str, tuple[sp.Expr, ...]]:
@@ -574,6 +590,44 @@ def _numeric_matrix(problem: _Problem, m: sp.Matrix) -> Any:
 
 
 def _modes(
+    problem: _Problem, M0: sp.Matrix, C0: sp.Matrix, K0: sp.Matrix, notes: list[str]
+) -> tuple[tuple[Mode, ...], tuple[complex, ...]]:
+    """The normal modes; coordinates absent from M₀, C₀ and K₀ alike (φ of a spherical
+    pendulum at θ = 0, a coordinate singularity) are left out, their entries 0 in the shapes."""
+    n = M0.rows
+    absent = [
+        i
+        for i in range(n)
+        if all(m[i, k] == 0 and m[k, i] == 0 for m in (M0, C0, K0) for k in range(n))
+    ]
+    keep = [i for i in range(n) if i not in absent]
+    if not absent or not keep:
+        return _modes_of(problem, M0, C0, K0, notes)
+    names = ", ".join(problem.q[i].name for i in absent)
+    notes.append(
+        f"{names} drops out of the linearization here (no entry in M₀, C₀ or K₀: a coordinate"
+        " singularity); the modes are those of the other coordinates"
+    )
+    modes, eigenvalues = _modes_of(
+        problem, M0.extract(keep, keep), C0.extract(keep, keep), K0.extract(keep, keep), notes
+    )
+
+    def pad(shape: Sequence[Any] | None, zero: Any) -> tuple[Any, ...] | None:
+        if shape is None:
+            return None
+        full = [zero] * n
+        for i, x in zip(keep, shape, strict=True):
+            full[i] = x
+        return tuple(full)
+
+    padded = tuple(
+        Mode(m.omega_squared, m.value, pad(m.shape, sp.S.Zero), pad(m.shape_values, 0.0))
+        for m in modes
+    )
+    return padded, eigenvalues
+
+
+def _modes_of(
     problem: _Problem, M0: sp.Matrix, C0: sp.Matrix, K0: sp.Matrix, notes: list[str]
 ) -> tuple[tuple[Mode, ...], tuple[complex, ...]]:
     import numpy as np
@@ -771,6 +825,8 @@ def _stability(e: Equilibrium, style: str) -> str:
         words += " (neutral in " + ", ".join(show(x, "text") for x in e.neutral) + ")"
     if e.free and e.point:
         words = ", ".join(show(x, "text") for x in e.free) + " arbitrary; " + words
+    if e.singular:
+        words += "; M is singular here (a coordinate singularity)"
     if not e.condition:
         return _words(words, style)
     need = " and ".join(show(c, style) + " > 0" for c in e.condition)
@@ -914,7 +970,9 @@ def _modes_section(a: Analysis, style: str) -> Any:
     if a.eigenvalues:
         rows.append(("s", ", ".join(_complex(z, style) for z in a.eigenvalues)))
         notes.append("s: the eigenvalues of the linearization with C₀, δq ∝ exp(s t).")
-    notes += [n + "." for n in a.notes]
+    from .conserved import letters
+
+    notes += [letters(n, a.derivation) + "." for n in a.notes]
     if a.chosen is None:
         notes.append("None: there is no equilibrium to oscillate about.")
     return Section(
@@ -955,6 +1013,7 @@ def _equilibrium_json(e: Equilibrium, q: Sequence[sp.Symbol]) -> dict[str, Any]:
         "stable_where_positive": [json_expr(c) for c in e.condition],
         "neutral": [x.name for x in e.neutral],
         "found": e.found,
+        "singular_mass_matrix": e.singular,
         "hessian": _matrix_json(e.hessian),
     }
 

@@ -182,7 +182,7 @@ def test_small_oscillation_has_the_predicted_period() -> None:
     )
     turns = sol.t_events[0]
     measured = float(np.mean(np.diff(turns)))
-    assert measured == pytest.approx(slow.period, rel=1e-6)
+    assert measured == pytest.approx(slow.period, rel=1e-8)  # amplitude 1e-5: measured 1.4e-10
 
 
 def test_numerical_modes_of_an_unequal_chain_match_a_hand_built_problem() -> None:

@@ -820,11 +820,14 @@ def _stability(e: Equilibrium, style: str) -> str:
     """``stable at the parameter values; stable where R·ω² − g > 0``."""
     from .hamiltonian import show
 
+    def names(xs: Sequence[sp.Symbol]) -> str:  # inside \\text{}: math mode for the letters
+        return ", ".join(show(x, "text") if style == "text" else f"${show(x, style)}$" for x in xs)
+
     words = e.stability + (" at the parameter values" if e.decided == "numeric" else "")
     if e.neutral:
-        words += " (neutral in " + ", ".join(show(x, "text") for x in e.neutral) + ")"
+        words += f" (neutral in {names(e.neutral)})"
     if e.free and e.point:
-        words = ", ".join(show(x, "text") for x in e.free) + " arbitrary; " + words
+        words = f"{names(e.free)} arbitrary; " + words
     if e.singular:
         words += "; M is singular here (a coordinate singularity)"
     if not e.condition:

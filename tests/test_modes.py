@@ -317,3 +317,45 @@ def test_cli_errors() -> None:
     driven = _run(str(ROOT / "systems" / "kapitza_pendulum.yaml"))
     assert driven.exit_code == 2
     assert "depend explicitly on time (t)" in driven.stderr
+
+
+def _needs_pdflatex() -> None:
+    """Skip without pdflatex, except under CI, where a missing tool is a failure."""
+    import os
+    import shutil
+
+    if shutil.which("pdflatex") is None:
+        if os.environ.get("CI"):
+            pytest.fail("pdflatex is required under CI")
+        pytest.skip("pdflatex is not installed")
+
+
+LATEX_CASES = [
+    ["modes", "heavy_top"],  # free and neutral coordinates, a singular M
+    ["modes", "bead_on_rotating_hoop"],  # conditions for stability
+    ["modes", "damped_driven_oscillator", "--set", "F0=0"],  # C₀ and eigenvalues s
+    ["modes", "double_pendulum"],
+    ["derive", "cartesian_pendulum", "--hamiltonian", "--form", "mass-matrix"],  # λ terms
+    ["derive", "heavy_top", "--hamiltonian"],
+    ["derive", "bead_on_rotating_hoop", "--form", "mass-matrix"],
+]
+
+
+@pytest.mark.parametrize("case", LATEX_CASES, ids=[" ".join(c[:2]) for c in LATEX_CASES])
+def test_standalone_latex_of_the_analysis_compiles(case: list[str], tmp_path: Path) -> None:
+    import subprocess
+
+    _needs_pdflatex()
+    command, name, *options = case
+    path = str(ROOT / "systems" / f"{name}.yaml")
+    result = CliRunner().invoke(main, [command, path, "--standalone", *options])
+    assert result.exit_code == 0, result.stderr
+    (tmp_path / "doc.tex").write_text(result.stdout, encoding="utf-8")
+    run = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert run.returncode == 0, run.stdout[-2000:]

@@ -164,22 +164,42 @@ def json_expr(expr: sp.Expr) -> str:
     return str(sp.sstr(expr, order=None))
 
 
-def _flat_terms(expr: sp.Expr) -> list[sp.Expr]:
-    """The terms of a sum, with a number times a sum distributed (``3*(a + b)`` → 3a, 3b)."""
+def _flat_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> list[sp.Expr]:
+    """The terms of a sum, ready to be read one by one.
+
+    A number times a sum is distributed (``3*(a + b)`` → 3a, 3b), and so is a product whose
+    sum factor hides a leading symbol: ``(m1 + m2)*(g*sin(θ1) + l1*θ̈1)`` is read as
+    ``(m1 + m2)*l1*θ̈1 + (m1 + m2)*g*sin(θ1)``, so every acceleration stands after its coefficient.
+    """
     out: list[sp.Expr] = []
     for term in sp.Add.make_args(expr):
         coefficient, rest = term.as_coeff_Mul()
         if rest.is_Add and coefficient.is_Rational:
-            out.extend(coefficient * t for t in rest.args)
-        else:
-            out.append(term)
+            out.extend(_flat_terms(sp.Add(*[coefficient * t for t in rest.args]), leading))
+            continue
+        hidden = [
+            f
+            for f in sp.Mul.make_args(term)
+            if f.is_Add and any(a in f.free_symbols for a in leading)
+        ]
+        if hidden:
+            from sympy.core.mul import _keep_coeff
+
+            others = sp.Mul(*[f for f in sp.Mul.make_args(rest) if f is not hidden[0]])
+            # keep the number outside: (m1 + m2)/2, not m1/2 + m2/2
+            pieces = [_keep_coeff(coefficient, others * t) for t in hidden[0].args]
+            out.extend(p for piece in pieces for p in _flat_terms(piece, leading))
+            continue
+        out.append(term)
     return out
 
 
-def _ordered_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...]) -> list[sp.Expr]:
+def _ordered_terms(
+    expr: sp.Expr, leading: tuple[sp.Symbol, ...], split: tuple[sp.Symbol, ...] = ()
+) -> list[sp.Expr]:
     """The terms of a sum in reading order: those with the ``leading`` symbols first (in their
     order), then terms with velocities, then the rest, each group in SymPy's usual order."""
-    terms = _flat_terms(expr)
+    terms = _flat_terms(expr, leading + split)
     ordered = list(sp.Add(*terms, evaluate=False).as_ordered_terms()) if len(terms) > 1 else terms
 
     def rank(term: sp.Expr) -> int:
@@ -194,8 +214,17 @@ def _ordered_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...]) -> list[sp.Exp
     return sorted(ordered, key=rank)
 
 
-def _sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bool) -> str:
-    """Print a sum term by term in reading order, each acceleration after its coefficient."""
+def _sum(
+    expr: sp.Expr,
+    leading: tuple[sp.Symbol, ...],
+    printer: Any,
+    latex: bool,
+    split: tuple[sp.Symbol, ...] = (),
+) -> str:
+    """Print a sum term by term in reading order, each acceleration after its coefficient.
+
+    Sums hiding a ``split`` symbol are distributed too (the Lagrangian's velocities), without
+    moving the symbol."""
     expr = sp.sympify(expr)
     coefficient, rest = expr.as_coeff_Mul()
     distributable = rest.is_Add and coefficient.is_Rational
@@ -203,7 +232,7 @@ def _sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: boo
         return str(printer(expr))
     minus = "-" if latex else "−"
     parts: list[str] = []
-    for term in _ordered_terms(expr, leading):
+    for term in _ordered_terms(expr, leading, split):
         negative = term.could_extract_minus_sign()
         magnitude = -term if negative else term
         text = _term(magnitude, leading, printer, latex)
@@ -229,6 +258,8 @@ def _term(term: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bo
         if coefficient == 1:
             return str(printer(a))
         numerator, denominator = sp.fraction(coefficient)
+        if denominator == 1:
+            numerator = coefficient  # fraction() rebuilds 2*(M + m) as 2*M + 2*m
         if latex:
             c = printer(coefficient)
             return f"{wrap(c) if coefficient.is_Add else c} {printer(a)}"
@@ -245,14 +276,18 @@ def _term(term: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bo
     return wrap(text) if term.is_Add else text
 
 
-def text_sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> str:
+def text_sum(
+    expr: sp.Expr, leading: tuple[sp.Symbol, ...] = (), split: tuple[sp.Symbol, ...] = ()
+) -> str:
     """Unicode text of a sum in reading order (accelerations first)."""
-    return _sum(expr, leading, text_expr, latex=False)
+    return _sum(expr, leading, text_expr, latex=False, split=split)
 
 
-def latex_sum(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> str:
+def latex_sum(
+    expr: sp.Expr, leading: tuple[sp.Symbol, ...] = (), split: tuple[sp.Symbol, ...] = ()
+) -> str:
     """LaTeX of a sum in reading order (accelerations first)."""
-    return _sum(expr, leading, latex_expr, latex=True)
+    return _sum(expr, leading, latex_expr, latex=True, split=split)
 
 
 # -- sections -----------------------------------------------------------------------------------
@@ -308,7 +343,7 @@ def _title(d: Derivation) -> str:
 def render_text(d: Derivation, sections: Sequence[Section] = ()) -> str:
     s = d.system
     lines = [f"{s.name}" + (f" — {s.title}" if s.title and s.title != s.name else ""), ""]
-    lines += ["Lagrangian", f"  L = {text_sum(d.lagrangian)}", ""]
+    lines += ["Lagrangian", f"  L = {text_sum(d.lagrangian, split=d.state.qd)}", ""]
     lines.append("Euler–Lagrange equations")
     lines += [f"  {text_sum(e, _lead(d, i))} = 0" for i, e in enumerate(d.equations)]
     if d.multipliers:
@@ -333,7 +368,7 @@ def render_text(d: Derivation, sections: Sequence[Section] = ()) -> str:
 
 
 def _latex_rows(d: Derivation, sections: Sequence[Section] = ()) -> list[str]:
-    rows = [f"L &= {latex_sum(d.lagrangian)}"]
+    rows = [f"L &= {latex_sum(d.lagrangian, split=d.state.qd)}"]
     rows.append("\\intertext{Euler--Lagrange equations:}")
     rows += [f"{latex_sum(e, _lead(d, i))} &= 0" for i, e in enumerate(d.equations)]
     if d.multipliers:
@@ -468,7 +503,7 @@ def render_markdown(d: Derivation, sections: Sequence[Section] = ()) -> str:
             value = "" if p.value is None else f"{p.value:g}"
             parts.append(f"| ${latex_name(p.name)}$ | {value} | {p.description} |")
         parts.append("")
-    parts += ["## Lagrangian", "", f"$$L = {latex_sum(d.lagrangian)}$$", ""]
+    parts += ["## Lagrangian", "", f"$$L = {latex_sum(d.lagrangian, split=d.state.qd)}$$", ""]
     parts += ["## Euler–Lagrange equations", ""]
     parts += [
         _md_block([f"{latex_sum(e, _lead(d, i))} &= 0" for i, e in enumerate(d.equations)]),

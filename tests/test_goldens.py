@@ -17,7 +17,13 @@ from lagrange_cli.render import render
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "data" / "golden"
-SYSTEMS = ["elastic_pendulum", "free_fall", "double_pendulum", "cartesian_pendulum", "atwood_machine"]
+SYSTEMS = [
+    "elastic_pendulum",
+    "free_fall",
+    "double_pendulum",
+    "cartesian_pendulum",
+    "atwood_machine",
+]
 EXTENSIONS = {"text": "txt", "latex": "tex", "json": "json", "markdown": "md"}
 
 

@@ -19,6 +19,7 @@ numerically otherwise.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -37,6 +38,12 @@ SOLVE_BUDGET = 400
 FACTOR_BUDGET = 2_000
 #: Number of starting points of the numerical search for equilibria.
 NUMERIC_STARTS = 60
+#: Determinants and Sylvester's minors are taken symbolically up to this many rows.
+SYMBOLIC_MATRIX = 3
+#: Linear equilibrium equations with parameters are solved in closed form up to this size.
+LINEAR_COORDINATES = 6
+#: At most this many equilibria are listed (a chain of N pendulums has 2^N).
+MAX_EQUILIBRIA = 64
 #: A symbolic mode shape larger than this is shown by its values only.
 SHAPE_BUDGET = 60
 #: Significant digits of floating-point results (so that output is the same on every machine).
@@ -131,7 +138,7 @@ class _Problem:
         self.G = [tidy(f.xreplace(rest)) for f in self.F]
         self.U_eff = tidy(-self.L.xreplace(rest))
         self.conservative = all(tidy(f.xreplace(sub)) == 0 for f in d.system.forces)
-        values: dict[sp.Symbol, float] = {}
+        values: dict[sp.Symbol, sp.Expr] = {}
         missing = []
         for p in d.system.parameters:
             if p.symbol in sub:
@@ -139,7 +146,7 @@ class _Problem:
             if p.value is None:
                 missing.append(p.name)
             else:
-                values[p.symbol] = float(p.value)
+                values[p.symbol] = sp.Float(p.value, 20)
         self.values = None if missing else values
         self.missing = tuple(missing)
         self.angles = tuple(q for q in self.q if self._is_angle(q))
@@ -235,8 +242,13 @@ def _equilibria(problem: _Problem, notes: list[str]) -> tuple[Equilibrium, ...]:
     found = "symbolic"
     if any(not g.free_symbols & set(q) for g in equations):
         points = []  # a force at rest that no configuration balances (unless parameters vanish)
-    elif len(involved) <= SOLVE_COORDINATES and sum(ops(g) for g in equations) <= SOLVE_BUDGET:
-        points = _solve(equations, involved)
+    else:
+        points = _structured(equations, involved, notes)
+        small = (
+            len(involved) <= SOLVE_COORDINATES and sum(ops(g) for g in equations) <= SOLVE_BUDGET
+        )
+        if points is None and small:
+            points = _solve(equations, involved)
     if not points and problem.values is not None:
         numeric = [tidy(g.xreplace(problem.values)) for g in equations]
         numeric = [g for g in numeric if g.is_zero is not True]
@@ -244,9 +256,10 @@ def _equilibria(problem: _Problem, notes: list[str]) -> tuple[Equilibrium, ...]:
         if not numeric:
             points, found = [{}], "numeric"
         elif all(g.free_symbols for g in numeric):
-            exact = None
-            if len(involved_n) <= SOLVE_COORDINATES:
-                exact = _solve([sp.nsimplify(g, rational=True) for g in numeric], involved_n)
+            rational = [sp.nsimplify(g, rational=True) for g in numeric]
+            exact = _structured(rational, involved_n, notes)
+            if exact is None and len(involved_n) <= SOLVE_COORDINATES:
+                exact = _solve(rational, involved_n)
             if exact:
                 points, found = exact, "numeric"
             else:
@@ -298,6 +311,45 @@ def _order(problem: _Problem, e: Equilibrium) -> tuple[Any, ...]:
 def _full_point(e: Equilibrium) -> dict[sp.Symbol, sp.Expr]:
     """The point with every free coordinate taken as 0."""
     return {**{x: sp.S.Zero for x in e.free}, **e.point}
+
+
+def _structured(
+    equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol], notes: list[str]
+) -> list[dict[sp.Symbol, sp.Expr]] | None:
+    """Solutions of equations that SymPy handles at any size: linear ones (``linsolve``), and
+    separable ones (each equation in one unknown of its own, as for a chain of pendulums: every
+    combination of the roots, at most :data:`MAX_EQUILIBRIA`). None for any other shape."""
+    x = list(unknowns)
+    if all(not (sp.diff(g, u).free_symbols & set(x)) for g in equations for u in x):
+        symbolic = any(g.free_symbols - set(x) for g in equations)
+        if symbolic and len(x) > LINEAR_COORDINATES:
+            return None  # the closed form grows fast: solved from the parameter values instead
+        solutions = sp.linsolve(list(equations), x)
+        if not solutions:
+            return []
+        (solution,) = solutions
+        if any(v.free_symbols & set(x) for v in solution):
+            return None  # a line of equilibria: left to solve() or the numerical search
+        return [{u: tidy(v) for u, v in zip(x, solution, strict=True)}]
+    own = [[u for u in x if u in g.free_symbols] for g in equations]
+    if not all(len(o) == 1 for o in own) or len({o[0] for o in own}) != len(own):
+        return None
+    roots: list[list[sp.Expr]] = []
+    for g, (u,) in zip(equations, own, strict=True):
+        single = _solve([g], [u])
+        if single is None or any(ops(g) > SOLVE_BUDGET for g in equations):
+            return None
+        roots.append([s[u] for s in single])
+    count = math.prod(len(r) for r in roots)
+    if count > MAX_EQUILIBRIA:
+        notes.append(
+            f"{count} combinations solve the equilibrium equations: the first {MAX_EQUILIBRIA}"
+            " are listed"
+        )
+    points = []
+    for combination in itertools.islice(itertools.product(*roots), MAX_EQUILIBRIA):
+        points.append({o[0]: v for o, v in zip(own, combination, strict=True)})
+    return points
 
 
 def _solve(
@@ -474,9 +526,16 @@ def _classify(
 
 
 def _singular_mass(problem: _Problem, point: Mapping[sp.Symbol, sp.Expr]) -> bool:
-    """Whether M(q₀) is singular (symbolically up to 4 coordinates, else numerically)."""
-    M = problem.M.xreplace(dict(point))
-    if M.rows <= SOLVE_COORDINATES:
+    """Whether M(q₀) is singular."""
+    return _singular_matrix(problem, problem.M.xreplace(dict(point)))
+
+
+def _singular_matrix(problem: _Problem, M: sp.Matrix) -> bool:
+    """Whether M is singular: symbolically up to :data:`SYMBOLIC_MATRIX` rows (or diagonal),
+    else by its rank at the parameter values (False when they are missing)."""
+    if M.is_diagonal():
+        return any(tidy(M[i, i]) == 0 for i in range(M.rows))
+    if M.rows <= SYMBOLIC_MATRIX:
         return bool(tidy(M.det(method="berkowitz")) == 0)
     numbers = _numeric_matrix(problem, M)
     if numbers is None:
@@ -494,7 +553,17 @@ def _definiteness(problem: _Problem, K: sp.Matrix) -> tuple[str, str, tuple[sp.E
         return "marginal", "symbolic", ()
     symmetric = all(tidy(K[i, k] - K[k, i]) == 0 for i in range(n) for k in range(i))
     condition: list[sp.Expr] = []
-    if symmetric:
+    if K.is_diagonal():  # the minors are products of the diagonal: decide entry by entry
+        diagonal = [K[i, i] for i in range(n)]
+        if all(x.is_positive for x in diagonal):
+            return "stable", "symbolic", ()
+        if any(x.is_negative for x in diagonal):
+            return "unstable", "symbolic", ()
+        for x in diagonal:
+            essential = _essential(x)
+            if not x.is_positive and essential not in condition:
+                condition.append(essential)
+    elif symmetric and n <= SYMBOLIC_MATRIX:
         minors = [
             tidy(K.extract(list(range(k)), list(range(k))).det(method="berkowitz"))
             for k in range(1, n + 1)
@@ -634,8 +703,7 @@ def _modes_of(
     import scipy.linalg
 
     n = M0.rows
-    det_m = tidy(M0.det(method="berkowitz"))
-    if det_m == 0:
+    if _singular_matrix(problem, M0):
         notes.append(
             "The mass matrix is singular at this equilibrium (a coordinate singularity or a"
             " coordinate without inertia): no normal modes"
@@ -706,7 +774,7 @@ def _symbolic_roots(M0: sp.Matrix, K0: sp.Matrix, lam: sp.Symbol) -> list[sp.Exp
     n = M0.rows
     if M0.is_diagonal() and K0.is_diagonal():
         return [tidy_ratio(K0[i, i], M0[i, i]) for i in range(n)]
-    if n > 2 and sum(ops(x) for x in (*M0, *K0)) > FACTOR_BUDGET:
+    if n > 3 or (n == 3 and sum(ops(x) for x in (*M0, *K0)) > FACTOR_BUDGET):
         return None
     polynomial = sp.expand((K0 - lam * M0).det(method="berkowitz"))
     if n > 2:

@@ -359,3 +359,35 @@ def test_standalone_latex_of_the_analysis_compiles(case: list[str], tmp_path: Pa
         timeout=120,
     )
     assert run.returncode == 0, run.stdout[-2000:]
+
+
+def _chain(n: int) -> str:
+    lines = [f"coordinates: [{', '.join(f'q{i}' for i in range(1, n + 1))}]"]
+    lines += ["parameters: {m: 0.3, l: 0.7, g: 9.81}", "definitions:"]
+    x, y = "0", "0"
+    for i in range(1, n + 1):
+        x, y = f"x{i}", f"y{i}"
+        previous = ("0", "0") if i == 1 else (f"x{i - 1}", f"y{i - 1}")
+        lines += [f"  {x}: {previous[0]} + l*sin(q{i})", f"  {y}: {previous[1]} - l*cos(q{i})"]
+    lines.append("particles:")
+    lines += [f"  b{i}: {{mass: m, position: [x{i}, y{i}]}}" for i in range(1, n + 1)]
+    lines.append("potential: " + " + ".join(f"m*g*y{i}" for i in range(1, n + 1)))
+    return "\n".join(lines) + "\n"
+
+
+def test_a_five_link_chain() -> None:
+    """2⁵ equilibria from the separable equations; numerical modes against the textbook
+    linearization M_ij = m l² (N + 1 − max(i, j)), K = diag(m g l (N + 1 − i))."""
+    n = 5
+    d = derive(parse_system(_chain(n), "chain.yaml"))
+    a = analyse(d)
+    assert len(a.equilibria) == 2**n
+    assert [e.stability for e in a.equilibria].count("stable") == 1
+    assert a.chosen is not None and all(v == 0 for v in a.chosen.point.values())
+    m, length, g = 0.3, 0.7, 9.81
+    M = np.array(
+        [[m * length**2 * (n + 1 - max(i, j)) for j in range(1, n + 1)] for i in range(1, n + 1)]
+    )
+    K = np.diag([m * g * length * (n + 1 - i) for i in range(1, n + 1)])
+    expected = scipy.linalg.eigh(K, M, eigvals_only=True)
+    assert [mode.value for mode in a.modes] == pytest.approx(list(expected), rel=1e-10)

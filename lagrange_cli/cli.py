@@ -112,34 +112,62 @@ def main(traceback: bool) -> None:
     """Equations of motion from a short YAML description of a mechanical system."""
 
 
+def output_options(command: F) -> F:
+    """The options every command that prints a derivation shares: format and destination."""
+    options = [
+        click.option(
+            "--format",
+            "fmt",
+            type=click.Choice(["text", "latex", "json", "markdown"]),
+            default=None,
+            help="Output format (default: text).",
+        ),
+        click.option("--latex", "as_latex", is_flag=True, help="Same as --format latex."),
+        click.option(
+            "--standalone",
+            is_flag=True,
+            help="With LaTeX: a complete document that compiles with pdflatex.",
+        ),
+        click.option(
+            "-o",
+            "--output",
+            type=click.Path(dir_okay=False, allow_dash=True),
+            default=None,
+            help="Write to PATH (atomically) instead of stdout.",
+        ),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def output_format(fmt: str | None, as_latex: bool, standalone: bool) -> str:
+    """The format asked for by --format, --latex and --standalone (which imply LaTeX)."""
+    if as_latex:
+        if fmt not in (None, "latex"):
+            raise click.UsageError(f"--latex contradicts --format {fmt}")
+        fmt = "latex"
+    if standalone:
+        if fmt not in (None, "latex"):
+            raise click.UsageError("--standalone goes with LaTeX output (--latex)")
+        fmt = "latex"
+    return fmt or "text"
+
+
+def display_name(file: str) -> str:
+    """How a FILE argument is named in messages."""
+    return "<stdin>" if file == "-" else file
+
+
 @main.command(epilog=EXIT_CODES_HELP)
 @click.argument("file", type=click.Path(dir_okay=False, allow_dash=True))
-@click.option(
-    "--format",
-    "fmt",
-    type=click.Choice(["text", "latex", "json", "markdown"]),
-    default=None,
-    help="Output format (default: text).",
-)
-@click.option("--latex", "as_latex", is_flag=True, help="Same as --format latex.")
-@click.option(
-    "--standalone",
-    is_flag=True,
-    help="With LaTeX: a complete document that compiles with pdflatex.",
-)
+@output_options
 @click.option(
     "--solve",
     type=click.Choice(["auto", "always", "never"]),
     default="auto",
     show_default=True,
     help="Explicit accelerations: 'auto' keeps the mass-matrix form for large systems.",
-)
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(dir_okay=False, allow_dash=True),
-    default=None,
-    help="Write to PATH (atomically) instead of stdout.",
 )
 @click.option(
     "--strict-units",
@@ -180,15 +208,7 @@ def derive(
 
     FILE is a system file (YAML), or - for standard input.
     """
-    if as_latex:
-        if fmt not in (None, "latex"):
-            raise click.UsageError(f"--latex contradicts --format {fmt}")
-        fmt = "latex"
-    if standalone:
-        if fmt not in (None, "latex"):
-            raise click.UsageError("--standalone goes with LaTeX output (--latex)")
-        fmt = "latex"
-    fmt = fmt or "text"
+    fmt = output_format(fmt, as_latex, standalone)
     if form == "mass-matrix":  # issue 5: M q̈ = F instead of the solved accelerations
         if solve == "always":
             raise click.UsageError("--form mass-matrix contradicts --solve always")
@@ -204,7 +224,7 @@ def derive(
     for diagnostic in enforce_units(system, strict_units):
         click.echo(str(diagnostic), err=True)
     derivation = derive_system(system, solve=solve)
-    where = "<stdin>" if file == "-" else file
+    where = display_name(file)
     for note in derivation.notes:
         warn(where, note)
     if steps:  # the step-by-step transcript (issue 8)

@@ -13,7 +13,15 @@ from typing import Any
 
 import click
 
-from .cli import EXIT_CODES_HELP, emit, report_errors, warn
+from .cli import (
+    EXIT_CODES_HELP,
+    display_name,
+    emit,
+    output_format,
+    output_options,
+    report_errors,
+    warn,
+)
 from .errors import Diagnostic, InputError, Location
 
 
@@ -109,26 +117,7 @@ def parse_settings(assignments: Sequence[str], system: Any) -> dict[Any, Any]:
     metavar="NAME=VALUE",
     help="Give a parameter a value (repeatable), substituted before solving, e.g. --set k=50.",
 )
-@click.option(
-    "--format",
-    "fmt",
-    type=click.Choice(["text", "latex", "json", "markdown"]),
-    default=None,
-    help="Output format (default: text).",
-)
-@click.option("--latex", "as_latex", is_flag=True, help="Same as --format latex.")
-@click.option(
-    "--standalone",
-    is_flag=True,
-    help="With LaTeX: a complete document that compiles with pdflatex.",
-)
-@click.option(
-    "-o",
-    "--output",
-    type=click.Path(dir_okay=False, allow_dash=True),
-    default=None,
-    help="Write to PATH (atomically) instead of stdout.",
-)
+@output_options
 @report_errors
 def modes(
     file: str,
@@ -146,15 +135,7 @@ def modes(
     M₀ δq̈ + C₀ δq̇ + K₀ δq = 0 and the modes det(K₀ − ω² M₀) = 0 are given about the
     equilibrium chosen with --about (or the first stable one). FILE may be - (stdin).
     """
-    if as_latex:
-        if fmt not in (None, "latex"):
-            raise click.UsageError(f"--latex contradicts --format {fmt}")
-        fmt = "latex"
-    if standalone:
-        if fmt not in (None, "latex"):
-            raise click.UsageError("--standalone goes with LaTeX output (--latex)")
-        fmt = "latex"
-    fmt = fmt or "text"
+    fmt = output_format(fmt, as_latex, standalone)
 
     from .mechanics import derive
     from .model import load_system
@@ -164,7 +145,7 @@ def modes(
     system = load_system(file)
     settings = parse_settings(assignments, system)
     derivation = derive(system)
-    where = "<stdin>" if file == "-" else file
+    where = display_name(file)
     for note in derivation.notes:
         warn(where, note)
     point = parse_about(about, derivation) if about else None

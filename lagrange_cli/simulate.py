@@ -267,8 +267,11 @@ def plot(result: Result, path: str | None) -> None:
     system = model.derivation.system
     positions = model.positions(result.t, result.y)
     planar = [(b.name, p) for b, p in zip(system.bodies, positions, strict=True) if p.shape[1] >= 2]
-    panels = 3 if planar else 2
+    frames = body_axes(result)
+    panels = (3 if planar else 2) + (1 if frames else 0)
     figure, axes = plt.subplots(1, panels, figsize=(5.2 * panels, 4.4), layout="constrained")
+    if frames:
+        draw_body_axes(axes[-1], frames)
     for i in range(n):
         axes[0].plot(result.t, result.y[:, i], label=model.names[i], linewidth=1.2)
         axes[1].plot(result.y[:, i], result.y[:, n + i], label=model.names[i], linewidth=1.0)
@@ -302,3 +305,93 @@ def plot(result: Result, path: str | None) -> None:
         raise InputError(Location(path), f"cannot write the plot: {error}") from None
     finally:
         plt.close(figure)
+
+
+# -- 3-D bodies drawn as their body axes ---------------------------------------------------------
+#: Cabinet (oblique) projection of fixed-frame (x, y, z) onto the page: x to the right, z up,
+#: y receding at 45° at half length. Used by the plot and the animation page alike.
+OBLIQUE = ((1.0, 0.5 * math.cos(math.pi / 4), 0.0), (0.0, 0.5 * math.sin(math.pi / 4), 1.0))
+AXIS_COLORS = ("#d62728", "#2ca02c", "#1f77b4")  # body x, y, z
+
+
+def oblique(points: Any) -> Any:
+    """The page coordinates (…, 2) of fixed-frame points or vectors (…, 3), by :data:`OBLIQUE`."""
+    import numpy as np
+
+    return np.asarray(points, dtype=float) @ np.asarray(OBLIQUE).T
+
+
+@dataclass(frozen=True)
+class BodyFrames:
+    """A 3-D body along a trajectory: its centre of mass and rotation at sampled times."""
+
+    name: str
+    centre: Any  # (N, 3) centre of mass at every sample
+    samples: Any  # (k,) indices of the sampled times
+    rotation: Any  # (k, 3, 3) R at the sampled times, columns the body axes
+    length: float  # length the axes are drawn with
+
+    def segments(self) -> Any:
+        """(k, 3, 2, 2): for each sampled time and body axis, the projected segment's two ends."""
+        import numpy as np
+
+        start = oblique(self.centre[self.samples])  # (k, 2)
+        ends = start[:, None, :] + self.length * oblique(np.swapaxes(self.rotation, 1, 2))
+        return np.stack([np.broadcast_to(start[:, None, :], ends.shape), ends], axis=2)
+
+
+def body_axes(result: Result, count: int = 3) -> list[BodyFrames]:
+    """Each 3-D body's centre path and rotation at ``count`` evenly spread sample times."""
+    import numpy as np
+    import sympy as sp
+
+    from .rigid3d import rotation_matrices
+
+    model = result.model
+    system = model.derivation.system
+    rotations = rotation_matrices(system)
+    if not rotations:
+        return []
+    s = system.state
+    args = (s.time, *s.q, *s.qd)
+    values = {p.symbol: model.parameters[p.name] for p in system.parameters
+              if p.name in model.parameters}  # fmt: skip
+    samples = np.unique(np.linspace(0, len(result.t) - 1, count).round().astype(int))
+    positions = model.positions(result.t, result.y)
+    out = []
+    for body, centre in zip(system.bodies, positions, strict=True):
+        if body.name not in rotations:
+            continue
+        entries = [sp.sympify(e).xreplace(values) for e in rotations[body.name]]
+        function = sp.lambdify(args, entries, modules="numpy", cse=True)
+        t = result.t[samples]
+        raw = function(t, *result.y[samples].T)
+        flat = np.stack([np.broadcast_to(np.asarray(r, dtype=float), t.shape) for r in raw])
+        rotation = flat.T.reshape(len(samples), 3, 3)
+        centre = np.broadcast_to(np.asarray(centre, dtype=float), (len(result.t), 3))
+        reach = float(np.max(np.linalg.norm(centre, axis=1)))
+        extent = float(np.max(np.ptp(centre, axis=0)))
+        size = max(reach, extent)
+        out.append(
+            BodyFrames(body.name, centre, samples, rotation, 0.5 * size if size > 1e-9 else 1.0)
+        )
+    return out
+
+
+def draw_body_axes(ax: Any, frames: list[BodyFrames]) -> None:
+    """The centre paths and body axes (faded at earlier times) in oblique projection."""
+    ax.plot([0], [0], marker="+", color="black", markersize=10, linestyle="none")
+    for frame in frames:
+        path = oblique(frame.centre)
+        ax.plot(path[:, 0], path[:, 1], color="0.5", linewidth=0.8, label=f"{frame.name} centre")
+        segments = frame.segments()
+        k = len(segments)
+        for i, axes_at in enumerate(segments):
+            alpha = 0.25 + 0.75 * (i + 1) / k
+            for axis, (a, b) in enumerate(axes_at):
+                label = f"{frame.name} body {'xyz'[axis]}" if i == k - 1 else None
+                ax.plot([a[0], b[0]], [a[1], b[1]], color=AXIS_COLORS[axis], alpha=alpha,
+                        linewidth=1.8, label=label)  # fmt: skip
+    ax.set_title("body axes (oblique x, y, z)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.legend(loc="best", fontsize="small")

@@ -232,3 +232,59 @@ def test_cli_missing_parameter_value_is_named(tmp_path: Path) -> None:
     code, out, err = invoke("simulate", str(path), "--set", "k=4", "--t-end", "1", "--dt", "1")
     assert code == 0, err
     assert float(out.splitlines()[-1].split(",")[1]) == pytest.approx(math.cos(2.0), abs=1e-10)
+
+
+# -- 3-D bodies: the plot draws their body axes ---------------------------------------------------
+def test_heavy_top_plot_draws_orthonormal_body_axes(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import matplotlib.pyplot as plt
+
+    from lagrange_cli.rigid3d import rotation_matrices
+    from lagrange_cli.simulate import OBLIQUE, body_axes, plot
+
+    result = run("heavy_top", t_end=1.0, dt=0.01)
+    (frames,) = body_axes(result)
+    assert frames.name == "top"
+    assert frames.samples.tolist() == [0, 50, 100]
+
+    # R at the sampled states is a rotation, and equals R(φ, θ, ψ) = R_z(φ) R_x(θ) R_z(ψ)
+    # built here by hand from the sampled angles
+    def rz(a: float) -> np.ndarray:
+        return np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+
+    def rx(a: float) -> np.ndarray:
+        return np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+
+    for k, index in enumerate(frames.samples):
+        phi, theta, psi = result.y[index, :3]
+        r = frames.rotation[k]
+        np.testing.assert_allclose(r.T @ r, np.eye(3), rtol=0, atol=1e-12)
+        assert np.linalg.det(r) == pytest.approx(1.0, abs=1e-12)
+        np.testing.assert_allclose(r, rz(phi) @ rx(theta) @ rz(psi), rtol=0, atol=1e-12)
+        # the symmetry axis (body z) points from the tip to the centre of mass, l = 0.2
+        np.testing.assert_allclose(0.2 * r[:, 2], frames.centre[index], rtol=0, atol=1e-12)
+    # the segments are the projected axes, from the projected centre
+    segments = frames.segments()
+    projection = np.array(OBLIQUE)
+    start = projection @ frames.centre[100]
+    for axis in range(3):
+        np.testing.assert_allclose(segments[2, axis, 0], start, atol=1e-12)
+        expected = start + frames.length * projection @ frames.rotation[2][:, axis]
+        np.testing.assert_allclose(segments[2, axis, 1], expected, atol=1e-12)
+    assert set(rotation_matrices(result.model.derivation.system)) == {"top"}
+    # the figure gets a fourth panel with the centre path and 3 × 3 axis segments
+    figures: list[object] = []
+    monkeypatch.setattr(plt, "close", figures.append)
+    plot(result, str(tmp_path / "top.png"))
+    (figure,) = figures
+    panels = figure.axes  # type: ignore[attr-defined]
+    assert len(panels) == 4
+    assert panels[3].get_title() == "body axes (oblique x, y, z)"
+    lines = panels[3].get_lines()
+    assert len(lines) == 1 + 1 + 9  # the pivot mark, the centre path, the axes
+    last = lines[-1].get_xydata()
+    np.testing.assert_allclose(last, segments[2, 2], atol=1e-12)
+    plt.close(figure)  # type: ignore[arg-type]
+    # a system without 3-D bodies keeps three panels
+    assert body_axes(run("elastic_pendulum", t_end=0.1)) == []

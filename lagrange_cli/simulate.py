@@ -175,10 +175,31 @@ def _system_file(model: Model) -> str:
 
 
 # -- output ------------------------------------------------------------------------------------
+ENERGY_UNIT = "J"
+
+
+def column_units(result: Result) -> dict[str, str]:
+    """Column → unit string for the columns that have one; empty when the file declares no units."""
+    system = result.model.derivation.system
+    units = system.units
+    if not units:
+        return {}
+    out = {"t": units.get(system.state.time.name, "")}
+    out.update({name: units.get(name, "") for name in result.model.names})
+    out["energy"] = ENERGY_UNIT
+    return {name: unit for name, unit in out.items() if unit}
+
+
+def header_cells(result: Result) -> list[str]:
+    """The CSV header: ``name [unit]`` where a column has a unit, the bare name otherwise."""
+    units = column_units(result)
+    return [f"{name} [{units[name]}]" if name in units else name for name in result.columns]
+
+
 def to_csv(result: Result) -> str:
-    """The trajectory as CSV: a header row of column names, then one row per sample."""
+    """The trajectory as CSV: a header row of column names (with units), then one row per sample."""
     out = io.StringIO()
-    out.write(",".join(result.columns) + "\n")
+    out.write(",".join(header_cells(result)) + "\n")
     for row in result.table().tolist():
         out.write(",".join(repr(v) for v in row) + "\n")
     return out.getvalue()
@@ -200,6 +221,7 @@ def to_json(result: Result) -> str:
         "evaluations": result.evaluations,
         "energy_drift": result.energy_drift,
         "constraint_drift": result.constraint_drift,
+        "units": column_units(result),
     }
     return json.dumps(data, allow_nan=False) + "\n"
 
@@ -254,6 +276,16 @@ def write_bytes(path: str, data: bytes) -> None:
 
 
 # -- plots -------------------------------------------------------------------------------------
+def axis_label(names: list[str] | tuple[str, ...], units: dict[str, str]) -> str:
+    """An axis label for ``names``: ``θ [rad]``, or ``l [m], θ [rad]`` for several."""
+    from .render import unicode_name
+
+    return ", ".join(
+        f"{unicode_name(name)} [{units[name]}]" if name in units else unicode_name(name)
+        for name in names
+    )
+
+
 def plot(result: Result, path: str | None) -> None:
     """Coordinates against time, phase portraits and particle paths; to ``path`` or a window."""
     import matplotlib
@@ -275,11 +307,15 @@ def plot(result: Result, path: str | None) -> None:
     for i in range(n):
         axes[0].plot(result.t, result.y[:, i], label=model.names[i], linewidth=1.2)
         axes[1].plot(result.y[:, i], result.y[:, n + i], label=model.names[i], linewidth=1.0)
-    axes[0].set_xlabel(f"{system.state.time.name}")
+    units = column_units(result)
+    time = system.state.time.name
+    axes[0].set_xlabel(axis_label([time], {time: units["t"]}) if "t" in units else time)
+    if units:
+        axes[0].set_ylabel(axis_label(model.names[:n], units))
     axes[0].set_title("coordinates")
     axes[0].legend(loc="best", fontsize="small")
-    axes[1].set_xlabel("q")
-    axes[1].set_ylabel("q_dot")
+    axes[1].set_xlabel(axis_label(model.names[:n], units) if units else "q")
+    axes[1].set_ylabel(axis_label(model.names[n:], units) if units else "q_dot")
     axes[1].set_title("phase portrait")
     axes[1].legend(loc="best", fontsize="small")
     if planar:

@@ -19,6 +19,7 @@ from scipy.integrate import solve_ivp
 from scipy.special import ellipk
 
 from lagrange_cli import numeric
+from lagrange_cli import simulate as sim
 from lagrange_cli.cli import main
 from lagrange_cli.mechanics import Derivation, derive
 from lagrange_cli.model import load_system, parse_system
@@ -154,7 +155,7 @@ def test_cli_writes_csv_to_stdout_with_summary_on_stderr() -> None:
     )
     assert code == 0, err
     lines = out.splitlines()
-    assert lines[0] == "t,theta,theta_dot,energy"
+    assert lines[0] == "t [s],theta [rad],theta_dot [rad/s],energy [J]"
     assert len(lines) == 4
     t, theta, theta_dot, energy = map(float, lines[1].split(","))
     assert (t, theta, theta_dot) == (0.0, 1.0, 0.0)
@@ -232,6 +233,75 @@ def test_cli_missing_parameter_value_is_named(tmp_path: Path) -> None:
     code, out, err = invoke("simulate", str(path), "--set", "k=4", "--t-end", "1", "--dt", "1")
     assert code == 0, err
     assert float(out.splitlines()[-1].split(",")[1]) == pytest.approx(math.cos(2.0), abs=1e-10)
+
+
+# -- units in the output (issue 7) --------------------------------------------------------------
+UNITLESS_SPRING = (
+    "coordinates: [x]\nparameters: {m: {value: 1}, k: {value: 4}}\n"
+    "particles: {p: {mass: m, position: [x]}}\npotential: k*x**2/2\ninitial: {x: 1}\n"
+)
+
+
+def test_csv_header_and_json_carry_the_declared_units(tmp_path: Path) -> None:
+    system = str(SYSTEMS / "elastic_pendulum.yaml")
+    code, out, err = invoke("simulate", system, "--t-end", "0.5", "--dt", "0.5")
+    assert code == 0, err
+    assert out.splitlines()[0] == (
+        "t [s],l [m],theta [rad],l_dot [m/s],theta_dot [rad/s],energy [J]"
+    )
+    code, _, err = invoke("simulate", system, "--t-end", "0.5", "-o", str(tmp_path / "a.json"))
+    assert code == 0, err
+    data = json.loads((tmp_path / "a.json").read_text())
+    assert data["units"] == {
+        "t": "s", "l": "m", "theta": "rad", "l_dot": "m/s", "theta_dot": "rad/s", "energy": "J"
+    }  # fmt: skip
+    assert data["columns"] == ["t", "l", "theta", "l_dot", "theta_dot", "energy"]
+    code, _, err = invoke("simulate", system, "--t-end", "0.5", "-o", str(tmp_path / "a.npz"))
+    assert code == 0, err
+    with np.load(tmp_path / "a.npz", allow_pickle=False) as arrays:
+        assert sorted(arrays.files) == sorted(data["columns"])
+
+
+def test_a_file_without_units_keeps_the_plain_header(tmp_path: Path) -> None:
+    path = tmp_path / "spring.yaml"
+    path.write_text(UNITLESS_SPRING)
+    code, out, err = invoke("simulate", str(path), "--t-end", "1", "--dt", "1")
+    assert code == 0, err
+    assert out.splitlines()[0] == "t,x,x_dot,energy"
+    assert float(out.splitlines()[-1].split(",")[1]) == pytest.approx(math.cos(2.0), abs=1e-10)
+    code, _, err = invoke("simulate", str(path), "--t-end", "1", "-o", str(tmp_path / "a.json"))
+    assert code == 0, err
+    assert json.loads((tmp_path / "a.json").read_text())["units"] == {}
+
+
+def _plotted_labels(
+    result: Result, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> list[tuple[str, str]]:
+    import matplotlib.pyplot as plt
+
+    close = plt.close
+    figures: list[object] = []
+    monkeypatch.setattr(plt, "close", figures.append)
+    sim.plot(result, str(tmp_path / "p.png"))
+    assert (tmp_path / "p.png").read_bytes().startswith(b"\x89PNG")
+    (figure,) = figures
+    labels = [(ax.get_xlabel(), ax.get_ylabel()) for ax in figure.axes[:2]]  # type: ignore[attr-defined]
+    close(figure)  # type: ignore[arg-type]
+    return labels
+
+
+def test_plot_axes_are_labelled_with_units(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    labels = _plotted_labels(run("elastic_pendulum", t_end=0.5, dt=0.1), tmp_path, monkeypatch)
+    assert labels == [("t [s]", "l [m], θ [rad]"), ("l [m], θ [rad]", "l̇ [m/s], θ̇ [rad/s]")]
+
+
+def test_plot_of_a_file_without_units_keeps_its_labels(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    d = derive(parse_system(UNITLESS_SPRING, "spring.yaml"))
+    model = numeric.build_model(d, numeric.resolve_parameters(d.system, ()))
+    result = simulate(model, numeric.resolve_initial(d.system, ()), 0.5, 0.1)
+    assert _plotted_labels(result, tmp_path, monkeypatch) == [("t", ""), ("q", "q_dot")]
 
 
 # -- 3-D bodies: the plot draws their body axes ---------------------------------------------------

@@ -11,7 +11,9 @@ for three components (z is usually the vertical) and (x, 0) on a line. Each body
 its pivot — the earlier body whose relative position depends on fewer coordinates, or else the
 part of its own position that depends on no coordinate (the origin, or a driven support) —
 by a rod where their distance is constant, or by a zig-zag spring where it varies and the
-potential has a quadratic term in the coordinates it depends on.
+potential has a quadratic term in the coordinates it depends on. A 3-D rigid body also shows
+its three body axes (the columns of R, generated as the JavaScript ``bodyAxes``) in the same
+oblique projection as ``simulate --plot`` (:data:`lagrange_cli.simulate.OBLIQUE`).
 """
 
 from __future__ import annotations
@@ -131,6 +133,8 @@ def page(
         resolve_initial,
         resolve_parameters,
     )
+    from .rigid3d import rotation_matrices
+    from .simulate import AXIS_COLORS, OBLIQUE
 
     system = derivation.system
     values = resolve_parameters(system, assignments, needed=needed_parameters(derivation))
@@ -145,6 +149,12 @@ def page(
     for point in points:
         flat += list(anchor_point(point, coords))
     positions = emit_js_function(system, "positions", flat or [sp.S.Zero])
+    rotations = rotation_matrices(system)
+    frames = [i for i, b in enumerate(system.bodies) if b.name in rotations]
+    entries: list[sp.Expr] = []
+    for i in frames:
+        entries += list(rotations[system.bodies[i].name])  # row-major R, columns = body axes
+    axes = emit_js_function(system, "bodyAxes", entries or [sp.S.Zero])
     energy = emit_js_function(system, "energy", [derivation.kinetic + derivation.potential])
     n = system.state.n
     names = [q.name for q in (*system.state.q, *system.state.qd)]
@@ -171,11 +181,14 @@ def page(
             for b in system.bodies
         ],
         "links": links(system),
+        "axes": frames,
+        "oblique": [OBLIQUE[0][1], OBLIQUE[1][1]],
+        "axisColors": list(AXIS_COLORS),
         "sliders": sliders,
         "conservesEnergy": conserves_energy(derivation),
         "mode": program.mode,
     }
-    script = "\n".join([rhs, positions, energy])
+    script = "\n".join([rhs, positions, axes, energy])
     text = _TEMPLATE.replace("@@TITLE@@", html.escape(system.title or system.name))
     text = text.replace("/*@@CONFIG@@*/", _script_json(config))
     # User text reaches the script only in comments; keep it from ending or re-opening a script.
@@ -344,6 +357,28 @@ const CONFIG = /*@@CONFIG@@*/;
     ctx.stroke();
   }
 
+  // A 3-D body's axes: the columns of R, projected like the plot's (x right, z up, y receding
+  // at 45 degrees, half length), AXIS px long, from the body's drawn centre.
+  const AXIS = 60;
+  function axesNow() {
+    const flat = bodyAxes(t, y, params);
+    return CONFIG.axes.map((body, k) => ({ body: body, R: flat.slice(9 * k, 9 * k + 9) }));
+  }
+
+  function drawAxes(ps) {
+    if (CONFIG.axes.length === 0) return;
+    ctx.lineWidth = 3;
+    for (const frame of axesNow()) {
+      const p = ps[frame.body], sx = toX(p.x), sy = toY(p.y), R = frame.R;
+      for (let k = 0; k < 3; k++) {
+        const u = R[k] + CONFIG.oblique[0] * R[3 + k];
+        const v = R[6 + k] + CONFIG.oblique[1] * R[3 + k];
+        ctx.strokeStyle = CONFIG.axisColors[k];
+        ctx.beginPath(); ctx.moveTo(sx, sy); ctx.lineTo(sx + AXIS * u, sy - AXIS * v); ctx.stroke();
+      }
+    }
+  }
+
   const COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b"];
 
   function draw() {
@@ -385,6 +420,7 @@ const CONFIG = /*@@CONFIG@@*/;
     }
     // bodies
     const maxMass = Math.max(...CONFIG.bodies.map((b) => b.mass), 1e-12);
+    drawAxes(ps);
     ps.forEach((p, i) => {
       const r = 6 + 8 * Math.cbrt(CONFIG.bodies[i].mass / maxMass);
       ctx.fillStyle = COLORS[i % COLORS.length];
@@ -477,6 +513,8 @@ const CONFIG = /*@@CONFIG@@*/;
   window.lagrangeReset = function () { reset(); return window.lagrangeState; };
   window.lagrangePause = function () { setRunning(false); };
   window.lagrangeParameters = params;
+  // Each 3-D body's rotation matrix R (row-major) at the current state.
+  window.lagrangeAxes = function () { return axesNow(); };
 
   reset();
   requestAnimationFrame(frame);

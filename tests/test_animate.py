@@ -165,3 +165,39 @@ def test_screenshot_shows_a_drawing(browser: Browser, tmp_path: Path) -> None:
     browser.call("Runtime.evaluate", expression="new Promise((ok) => setTimeout(ok, 300))",
                  awaitPromise=True)  # fmt: skip
     assert browser.evaluate("window.lagrangeState.t") > t0
+
+
+# -- 3-D bodies: their body axes ------------------------------------------------------------------
+def test_heavy_top_page_has_the_axes_drawing(tmp_path: Path) -> None:
+    text = write_page(tmp_path, "heavy_top").read_text()
+    assert "function bodyAxes(t, y, params)" in text
+    assert "drawAxes(ps);" in text
+    assert '"axes": [0]' in text
+    assert '"axes": []' in write_page(tmp_path, "double_pendulum").read_text()
+
+
+def test_heavy_top_axes_in_the_browser(browser: Browser, tmp_path: Path) -> None:
+    from PIL import Image
+
+    def rz(a: float) -> np.ndarray:
+        return np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+
+    def rx(a: float) -> np.ndarray:
+        return np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+
+    browser.events.clear()
+    browser.open(write_page(tmp_path, "heavy_top"))
+    for _ in range(3):
+        state = browser.evaluate("window.lagrangePause(), window.lagrangeStep(1e-3, 150)")
+        (frame,) = browser.evaluate("window.lagrangeAxes()")
+        assert frame["body"] == 0
+        r = np.array(frame["R"]).reshape(3, 3)
+        np.testing.assert_allclose(r.T @ r, np.eye(3), rtol=0, atol=1e-12)
+        phi, theta, psi = state["q"]
+        np.testing.assert_allclose(r, rz(phi) @ rx(theta) @ rz(psi), rtol=0, atol=1e-12)
+    image = np.asarray(Image.open(io.BytesIO(browser.screenshot())).convert("RGB")).astype(int)
+    canvas = image[20:530, 20:650]
+    for colour in ((0xD6, 0x27, 0x28), (0x2C, 0xA0, 0x2C)):  # body x and y axes
+        near = np.all(np.abs(canvas - np.array(colour)) < 30, axis=-1)
+        assert near.sum() > 30
+    assert browser.errors() == []

@@ -38,6 +38,9 @@ SOLVE_BUDGET = 400
 FACTOR_BUDGET = 2_000
 #: Number of starting points of the numerical search for equilibria.
 NUMERIC_STARTS = 60
+#: ``solve`` is tried only on systems of Bézout size up to this (one equation: its degree).
+SOLVE_BEZOUT = 2
+SOLVE_DEGREE = 4
 #: Determinants and Sylvester's minors are taken symbolically up to this many rows.
 SYMBOLIC_MATRIX = 3
 #: Linear equilibrium equations with parameters are solved in closed form up to this size.
@@ -110,6 +113,7 @@ class Analysis:
     settings: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
     notes: tuple[str, ...] = ()
     conservative: bool = True  # no generalized forces (after --set): G = −∂U_eff/∂q
+    searched: bool = True  # False: the equations were neither solved nor searched numerically
 
 
 def _round(x: float) -> float:
@@ -150,6 +154,7 @@ class _Problem:
         self.values = None if missing else values
         self.missing = tuple(missing)
         self.angles = tuple(q for q in self.q if self._is_angle(q))
+        self.searched = True
 
     def _is_angle(self, q: sp.Symbol) -> bool:
         """A coordinate that appears only inside trigonometric functions (of M, G and U_eff)."""
@@ -224,6 +229,7 @@ def analyse(
             settings=problem.settings,
             notes=tuple(notes),
             conservative=problem.conservative,
+            searched=problem.searched,
         )
     return _linearize(problem, equilibria, chosen, notes)
 
@@ -267,10 +273,7 @@ def _equilibria(problem: _Problem, notes: list[str]) -> tuple[Equilibrium, ...]:
         if found == "numeric":
             free = tuple(x for x in q if x not in involved_n)
     elif points is None:
-        notes.append(
-            "The equilibrium equations are too large to solve symbolically and some"
-            f" parameters have no value ({', '.join(problem.missing)})"
-        )
+        problem.searched = False
     out: list[Equilibrium] = []
     seen: set[Any] = set()
     for point in points or []:
@@ -352,10 +355,33 @@ def _structured(
     return points
 
 
+def _bezout(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> int:
+    """A Bézout-like size of the system: the product of the equations' total degrees, with each
+    sine and cosine counted as one more variable (a large number when not polynomial).
+
+    ``solve`` on two cubic-ish equations takes from half a minute to forever, so systems above
+    :data:`SOLVE_BEZOUT` go to the numerical search instead."""
+    x = set(unknowns)
+    total = 1
+    for e in equations:
+        trig = {a: sp.Dummy() for a in e.atoms(sp.sin, sp.cos, sp.tan) if a.free_symbols & x}
+        plain = sp.fraction(sp.together(e.xreplace(trig)))[0]  # the zeros of the numerator
+        generators = [*unknowns, *trig.values()]
+        try:
+            degree = sp.Poly(plain, *generators).total_degree()
+        except sp.PolynomialError:
+            return 10**6
+        total *= max(1, int(degree))
+    return total
+
+
 def _solve(
     equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]
 ) -> list[dict[sp.Symbol, sp.Expr]] | None:
-    """Real solutions of ``equations`` = 0 by ``solve``, or None when it gives up."""
+    """Real solutions of ``equations`` = 0 by ``solve``, or None when it gives up (or would take
+    too long: see :func:`_bezout`)."""
+    if _bezout(equations, unknowns) > (SOLVE_DEGREE if len(unknowns) == 1 else SOLVE_BEZOUT):
+        return None
     factored = [sp.factor_terms(e) for e in equations]
     try:
         solutions = sp.solve(factored, list(unknowns), dict=True)
@@ -499,6 +525,9 @@ def _classify(
 ) -> Equilibrium:
     full = {**{x: sp.S.Zero for x in free}, **point}
     K = _hessian(problem, full)
+    inexact = any(v.has(sp.Float) for v in point.values())
+    if inexact and problem.values is not None:  # a point in decimals: K in numbers too
+        K = K.xreplace(problem.values).applyfunc(lambda x: sp.Float(x, DIGITS) if x != 0 else x)
     n = K.rows
     neutral = tuple(
         x for i, x in enumerate(problem.q) if all(K[i, k] == 0 and K[k, i] == 0 for k in range(n))
@@ -561,7 +590,7 @@ def _definiteness(problem: _Problem, K: sp.Matrix) -> tuple[str, str, tuple[sp.E
             return "unstable", "symbolic", ()
         for x in diagonal:
             essential = _essential(x)
-            if not x.is_positive and essential not in condition:
+            if not x.is_positive and not essential.is_number and essential not in condition:
                 condition.append(essential)
     elif symmetric and n <= SYMBOLIC_MATRIX:
         minors = [
@@ -579,7 +608,7 @@ def _definiteness(problem: _Problem, K: sp.Matrix) -> tuple[str, str, tuple[sp.E
                 break
         for m in minors:
             essential = _essential(m)
-            if not m.is_positive and essential not in condition:
+            if not m.is_positive and not essential.is_number and essential not in condition:
                 condition.append(essential)
     numbers = K.xreplace(problem.values) if problem.values is not None else None
     if numbers is None or numbers.free_symbols:
@@ -644,6 +673,7 @@ def _linearize(
         settings=problem.settings,
         notes=tuple(notes),
         conservative=problem.conservative,
+        searched=problem.searched,
     )
 
 
@@ -878,8 +908,12 @@ def _point(e: Equilibrium, q: Sequence[sp.Symbol], style: str) -> tuple[str, str
     if not names:
         return "q", _words("any configuration", style)
     lhs = _tuple([show(x, style) for x in names], style)
-    rhs = _tuple([show(e.point[x], style) for x in names], style)
-    if e.values is not None and not all(_plain(e.point[x]) for x in names):
+    shown = [
+        _number(float(v), style) if v.is_Float else show(v, style)
+        for v in (e.point[x] for x in names)
+    ]
+    rhs = _tuple(shown, style)
+    if e.values is not None and not all(_plain(e.point[x]) or e.point[x].is_Float for x in names):
         rhs += _about(style) + _tuple([_number(e.values[x], style) for x in names], style)
     return lhs, rhs
 
@@ -938,8 +972,13 @@ def _equilibria_section(a: Analysis, style: str) -> Any:
     for e in a.equilibria:
         lhs, rhs = _point(e, q, style)
         rows.append((lhs, rhs + spacer + _stability(e, style)))
-    if not a.equilibria:
+    if not a.equilibria and a.searched:
         notes.append("No equilibrium found: no configuration balances the forces at rest.")
+    elif not a.searched:
+        notes.append(
+            "Not solved: the equations are too large for a closed form, and without values for"
+            " every parameter there is no numerical search (give them in the file or with --set)."
+        )
     if any(e.found == "numeric" for e in a.equilibria):
         notes.append("Some equilibria were found numerically, from the parameter values.")
     settings = {x.name: json_expr(v) for x, v in sorted(a.settings.items(), key=str)}
@@ -951,6 +990,7 @@ def _equilibria_section(a: Analysis, style: str) -> Any:
         text_notes=tuple(notes),
         json={
             "equilibria": [_equilibrium_json(e, q) for e in a.equilibria],
+            "equilibria_searched": a.searched,
             "set_parameters": settings,
         },
     )
@@ -1032,7 +1072,9 @@ def _modes_section(a: Analysis, style: str) -> Any:
         elif m.value is not None and m.value < 0:
             notes.append(f"Mode {k}: ω² < 0, the motion grows as exp(√(−ω²) t): unstable.")
         if m.shape is not None:
-            shape = _tuple([show(x, style) for x in m.shape], style)
+            shape = _tuple(
+                [_number(float(x), style) if x.is_Float else show(x, style) for x in m.shape], style
+            )
         elif m.shape_values is not None:
             shape = _tuple([_number(x, style) for x in m.shape_values], style)
         else:

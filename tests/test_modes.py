@@ -391,3 +391,40 @@ def test_a_five_link_chain() -> None:
     K = np.diag([m * g * length * (n + 1 - i) for i in range(1, n + 1)])
     expected = scipy.linalg.eigh(K, M, eigvals_only=True)
     assert [mode.value for mode in a.modes] == pytest.approx(list(expected), rel=1e-10)
+
+
+QUARTIC = """
+coordinates: [x, y]
+parameters: {m: 1, k: 2, c: 0.5}
+particles:
+  a: {mass: m, position: [x]}
+  b: {mass: m, position: [y]}
+potential: k*x**4 + k*(x - y)**2 + c*y**3
+"""
+
+
+def test_polynomial_equilibria_are_found_numerically() -> None:
+    """``solve`` takes half a minute on these two cubics: the numerical search answers, and
+    its points are checked here with NumPy (zero gradient, and the Hessian's signs)."""
+    d = derive(parse_system(QUARTIC, "quartic.yaml"))
+    a = analyse(d)
+    assert [e.found for e in a.equilibria] == ["numeric"] * 3
+    k, c = 2.0, 0.5
+    for e in a.equilibria:
+        assert e.values is not None
+        x, y = (e.values[q] for q in d.state.q)
+        gradient = [4 * k * x**3 + 2 * k * (x - y), -2 * k * (x - y) + 3 * c * y**2]
+        assert np.max(np.abs(gradient)) < 1e-9
+        hessian = np.array([[12 * k * x**2 + 2 * k, -2 * k], [-2 * k, 2 * k + 6 * c * y]])
+        eigenvalues = np.linalg.eigvalsh(hessian)
+        expected = (
+            "stable"
+            if eigenvalues.min() > 1e-9
+            else "unstable"
+            if eigenvalues.min() < -1e-9
+            else "marginal"
+        )
+        assert e.stability == expected
+    unknown = QUARTIC.replace("{m: 1, k: 2, c: 0.5}", "[m, k, c]")
+    b = analyse(derive(parse_system(unknown, "quartic.yaml")))
+    assert b.equilibria == () and not b.searched

@@ -195,9 +195,12 @@ def test_heavy_top_axes_in_the_browser(browser: Browser, tmp_path: Path) -> None
         np.testing.assert_allclose(r.T @ r, np.eye(3), rtol=0, atol=1e-12)
         phi, theta, psi = state["q"]
         np.testing.assert_allclose(r, rz(phi) @ rx(theta) @ rz(psi), rtol=0, atol=1e-12)
+    # at t = 0 (θ = 0.4, φ = ψ = 0) body x is the fixed x axis, drawn 60 px long, and body y
+    # leans up and to the right: both clear of the disc
+    browser.evaluate("window.lagrangeReset(), window.lagrangeStep(1e-3, 0)")
     image = np.asarray(Image.open(io.BytesIO(browser.screenshot())).convert("RGB")).astype(int)
     canvas = image[20:530, 20:650]
     for colour in ((0xD6, 0x27, 0x28), (0x2C, 0xA0, 0x2C)):  # body x and y axes
         near = np.all(np.abs(canvas - np.array(colour)) < 30, axis=-1)
-        assert near.sum() > 30
+        assert near.sum() > 40  # 90 and 74 measured; 0 without the axes
     assert browser.errors() == []

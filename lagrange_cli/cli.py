@@ -31,6 +31,9 @@ EXIT_CODES_HELP = (
 
 F = TypeVar("F", bound=Callable[..., Any])
 
+#: Packages of the ``numerics`` extra: commands that need them say how to install them.
+OPTIONAL_MODULES = frozenset({"numpy", "scipy", "matplotlib"})
+
 
 def report_errors(function: F) -> F:
     """Turn exceptions into messages on stderr and exit statuses, in one place."""
@@ -57,6 +60,14 @@ def report_errors(function: F) -> F:
         except Exception as error:
             if traceback:
                 raise
+            missing = getattr(error, "name", None) or ""
+            if isinstance(error, ModuleNotFoundError) and missing.split(".")[0] in OPTIONAL_MODULES:
+                click.echo(
+                    f"lagrange: '{context.info_name}' needs {missing.split('.')[0]}, which is not"
+                    " installed: pip install 'lagrange-cli[numerics]'",
+                    err=True,
+                )
+                sys.exit(EXIT_INTERNAL)
             message = str(error).splitlines()[0] if str(error) else ""
             click.echo(
                 f"lagrange: internal error: {type(error).__name__}"

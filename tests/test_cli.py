@@ -244,3 +244,19 @@ def test_output_is_identical_across_hash_seeds() -> None:
         )
         outputs.add(result.stdout)
     assert len(outputs) == 1
+
+
+def test_missing_numerics_extra_says_how_to_install(monkeypatch: pytest.MonkeyPatch) -> None:
+    import lagrange_cli.mechanics as mechanics
+
+    def needs_numpy(*args: object, **kwargs: object) -> None:
+        raise ModuleNotFoundError("No module named 'numpy'", name="numpy")
+
+    monkeypatch.setattr(mechanics, "derive", needs_numpy)
+    code, out, err = run("derive", ELASTIC)
+    assert code == 3
+    assert out == ""
+    assert err == (
+        "lagrange: 'derive' needs numpy, which is not installed:"
+        " pip install 'lagrange-cli[numerics]'\n"
+    )

@@ -1,6 +1,6 @@
 """Batch conversion: find system files, derive them in a process pool, write outputs, report.
 
-The pipeline of one system is ``load_system → derive → render`` (in a worker process); the
+The pipeline of one system is ``load_system → derive → document`` (in a worker process); the
 parent reads the cache, compares every output with what is on disk, writes only what changed
 (atomically, so an interrupted run leaves each file old or new) and keeps the counts and the
 exit status in a :class:`Report` (black's ``Report``). Outputs are
@@ -188,7 +188,7 @@ def _init_worker() -> None:
         # A pool's workers outlive a killed parent (kill -9): end with it instead.
         sentinel = parent.sentinel
         threading.Thread(target=_exit_with_parent, args=(sentinel,), daemon=True).start()
-    from . import mechanics, model, render, units  # noqa: F401
+    from . import conserved, document, mechanics, model, render, units  # noqa: F401
 
 
 def _exit_with_parent(sentinel: int) -> None:
@@ -222,9 +222,9 @@ def work(
     The checks are those of ``lagrange derive``: the dimensional check (issue 7) when the file
     declares units (or ``strict_units``); its warnings are kept in the outcome's meta.
     """
+    from .document import document
     from .mechanics import derive as derive_system
     from .model import load_system
-    from .render import render
     from .units import enforce_units
 
     try:
@@ -235,7 +235,7 @@ def work(
         meta["warnings"] = [str(d) for d in enforce_units(system, strict_units)]
         derivation = derive_system(system, solve=solve)
         meta["notes"] = list(derivation.notes)
-        outputs = {fmt: render(derivation, fmt, standalone=False) for fmt in formats}
+        outputs = {fmt: document(derivation, fmt) for fmt in formats}  # what derive prints
         return Outcome(job, outputs=outputs, meta=meta)
     except InputError as error:
         return Outcome(job, errors=tuple(str(d) for d in error.diagnostics))
@@ -320,7 +320,7 @@ def _executor(workers: int) -> ProcessPoolExecutor:
         # fork is unsafe in a threaded parent; a fork server that has already imported SymPy
         # starts each worker in milliseconds.
         server = multiprocessing.get_context("forkserver")
-        server.set_forkserver_preload(["lagrange_cli.mechanics", "lagrange_cli.render"])
+        server.set_forkserver_preload(["lagrange_cli.mechanics", "lagrange_cli.document"])
         context = server
     else:  # pragma: no cover - Windows
         context = multiprocessing.get_context("spawn")

@@ -227,7 +227,6 @@ def derive(
 
     from .mechanics import derive as derive_system
     from .model import load_system
-    from .render import render
 
     system = load_system(file)
     from .units import enforce_units  # the dimensional check (issue 7), when units are declared
@@ -238,15 +237,9 @@ def derive(
     where = display_name(file)
     for note in derivation.notes:
         warn(where, note)
-    if steps:  # the step-by-step transcript (issue 8)
-        from .steps import render_steps
+    from .document import document
 
-        text = render_steps(derivation, fmt, standalone=standalone)
-    else:
-        from .conserved import derive_sections  # issue 5: conserved quantities, Hamiltonian
-
-        sections = derive_sections(derivation, fmt, hamiltonian=hamiltonian)
-        text = render(derivation, fmt, standalone=standalone, sections=sections)
+    text = document(derivation, fmt, standalone=standalone, hamiltonian=hamiltonian, steps=steps)
     emit(text, output)
 
 

@@ -749,3 +749,30 @@ def test_gallery_is_up_to_date(monkeypatch: pytest.MonkeyPatch) -> None:
     )
     assert code == 0, f"{stderr}\nregenerate with: {REGENERATE}"
     assert stdout == ""
+
+
+def test_batch_output_is_what_derive_prints(tmp_path: Path) -> None:
+    """One pipeline: a batch output is byte for byte ``lagrange derive FILE --format FMT``."""
+    from click.testing import CliRunner
+
+    from lagrange_cli.cli import main
+
+    source = Path(__file__).resolve().parent.parent / "systems" / "spherical_pendulum.yaml"
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / "spherical_pendulum.yaml").write_bytes(source.read_bytes())
+    out = tmp_path / "out"
+    runner = CliRunner()
+    result = runner.invoke(
+        main,
+        ["batch", str(folder), "-o", str(out), "--format", "markdown,latex", "--no-cache", "-q"],
+    )
+    assert result.exit_code == 0, result.stderr
+    for fmt, ext in (("markdown", "md"), ("latex", "tex")):
+        derived = runner.invoke(
+            main, ["derive", str(folder / "spherical_pendulum.yaml"), "--format", fmt]
+        )
+        assert derived.exit_code == 0, derived.stderr
+        written = (out / f"spherical_pendulum.{ext}").read_text(encoding="utf-8")
+        assert written == derived.stdout
+        assert "Conserved quantities" in written

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -126,13 +126,6 @@ def latex_name(name: str) -> str:
             + "}"
         )
     return text
-
-
-def _symbols(d: Derivation, exprs: Iterable[sp.Expr]) -> set[sp.Symbol]:
-    out: set[sp.Symbol] = set()
-    for e in exprs:
-        out |= {s for s in sp.sympify(e).free_symbols if isinstance(s, sp.Symbol)}
-    return out
 
 
 # -- expression printers ------------------------------------------------------------------------

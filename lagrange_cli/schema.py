@@ -8,7 +8,7 @@ expressions are checked later, by :mod:`lagrange_cli.model`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import yaml
 
@@ -222,7 +222,6 @@ class Spec:
     forces: tuple[tuple[Text, Text], ...] = ()
     constraints: tuple[Text, ...] = ()
     initial: tuple[tuple[Text, Text], ...] = ()
-    extra: dict[str, object] = field(default_factory=dict)
     time_unit: Text | None = None  # issue 7: units
     coordinate_units: tuple[tuple[Text, Text], ...] = ()
     coordinate_descriptions: tuple[tuple[Text, str], ...] = ()

@@ -257,14 +257,3 @@ def tidy_ratio(numerator: sp.Expr, denominator: sp.Expr, ring: Ring | None = Non
     """``numerator / denominator`` with common factors cancelled, in its shortest usual form."""
     ring = ring or default_ring(numerator, denominator)
     return quotient(ring, ring.poly(numerator), ring.poly(denominator))
-
-
-def normalize_equation(
-    expr: sp.Expr,
-    accelerations: Sequence[sp.Symbol] = (),
-    coordinates: Sequence[sp.Symbol] = (),
-    ring: Ring | None = None,
-) -> sp.Expr:
-    """An equation ``expr = 0`` in its most readable form, divided by its common factors."""
-    ring = ring or default_ring(expr, *accelerations)
-    return equation(ring, ring.poly(expr), accelerations, coordinates)

@@ -393,19 +393,6 @@ class Ring:
             self._datom[key] = got
         return got
 
-    def depends_on(self, p: Poly, s: sp.Symbol) -> bool:
-        """Whether any term of ``p`` involves ``s``."""
-        si = self.index.get(s)
-        if si is None:
-            return False
-        for mono, (_, f) in p:
-            if any(i == si for i, _ in f):
-                return True
-            for i, _ in mono:
-                if i == si or s in self.atoms[i].free_symbols:
-                    return True
-        return False
-
     # -- polynomial -> SymPy -------------------------------------------------------------------
     def expr(
         self, p: Mapping[Key, Coeff], *, readable: bool = True, pull_state: bool = False
@@ -703,14 +690,6 @@ def monomial_gcd(polys: Sequence[Poly]) -> Mono:
         if e:
             out.append((i, e))
     return tuple(out)
-
-
-def rational_content(p: Poly) -> Coeff:
-    """The positive gcd of the coefficients of ``p``."""
-    if not p:
-        return 1
-    c, _ = _content_of([(c, UNIT) for c in p.values()])
-    return -c if c < 0 else c
 
 
 def term_content(terms: Sequence[Term]) -> tuple[Coeff, Mono]:

@@ -236,6 +236,28 @@ def _sum(
     return "".join(parts)
 
 
+def _coefficient(term: sp.Expr, symbol: sp.Symbol) -> sp.Expr | None:
+    """``term / symbol`` where ``symbol`` is a plain factor of ``term``, else None.
+
+    Read off the product's factors (no ``cancel``: rendering a 20-link chain term by term must
+    stay cheap); a sum coefficient gets its common factors pulled out, 2*(M + m) not 2*M + 2*m.
+    """
+    factors = list(sp.Mul.make_args(term))
+    if symbol not in factors:
+        return None
+    factors.remove(symbol)
+    coefficient = sp.Mul(*factors)
+    if symbol in coefficient.free_symbols:
+        return None
+    if coefficient.is_Add and len(coefficient.args) <= FACTOR_TERMS_LIMIT:
+        coefficient = sp.factor_terms(coefficient)
+    return coefficient
+
+
+#: A sum coefficient longer than this is printed as it is (``factor_terms`` grows with its size).
+FACTOR_TERMS_LIMIT = 12
+
+
 def _term(term: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bool) -> str:
     """One positive term; a leading symbol is written after its coefficient (m·l̈, not l̈·m)."""
 
@@ -245,8 +267,8 @@ def _term(term: sp.Expr, leading: tuple[sp.Symbol, ...], printer: Any, latex: bo
     for a in leading:
         if a not in term.free_symbols:
             continue
-        coefficient = sp.factor_terms(sp.cancel(term / a))
-        if a in coefficient.free_symbols:
+        coefficient = _coefficient(term, a)
+        if coefficient is None:
             break
         if coefficient == 1:
             return str(printer(a))

@@ -15,7 +15,7 @@ from typing import Any
 
 __version__ = "0.1.0"
 
-__all__ = ["__version__", "derive", "load_system", "parse_system"]
+__all__ = ["__version__", "derive", "load_system", "parse_system", "read_expression"]
 
 
 def __getattr__(name: str) -> Any:
@@ -27,4 +27,8 @@ def __getattr__(name: str) -> Any:
         from .mechanics import derive
 
         return derive
+    if name == "read_expression":
+        from .readback import read_expression
+
+        return read_expression
     raise AttributeError(name)

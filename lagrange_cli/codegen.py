@@ -53,6 +53,10 @@ _RESERVED: dict[str, set[str]] = {
         "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch",
         "typedef", "union", "unsigned", "void", "volatile", "while", "M_PI", "M_E", "NAN",
         "INFINITY", "bool", "true", "false", "main", "errno", "stdin", "stdout", "stderr",
+        "HUGE_VAL", "HUGE_VALF", "HUGE_VALL", "EDOM", "ERANGE", "EILSEQ", "FP_NAN",
+        "FP_INFINITE", "FP_ZERO", "FP_NORMAL", "FP_SUBNORMAL", "isfinite", "isnormal",
+        "fpclassify", "M_LN2", "M_LN10", "M_SQRT2", "M_PI_2", "M_PI_4", "M_1_PI", "M_2_PI",
+        "M_LOG2E", "M_LOG10E", "M_2_SQRTPI", "M_SQRT1_2", "complex",
     },
     "js": {
         "break", "case", "catch", "class", "const", "continue", "debugger", "default", "delete",
@@ -71,6 +75,7 @@ _RESERVED: dict[str, set[str]] = {
         "while", "classdef", "methods", "properties", "events", "enumeration", "pi", "e", "i",
         "j", "I", "J", "Inf", "inf", "NaN", "nan", "eps", "zeros", "ones", "struct", "nargin",
         "nargout", "isfield", "numel", "ans", "true", "false", "endclassdef", "endmethods",
+        "NA", "realmax", "realmin", "exp",
     },
     "julia": {
         "baremodule", "begin", "break", "catch", "const", "continue", "do", "else", "elseif",

@@ -25,7 +25,7 @@ from fractions import Fraction
 import sympy as sp
 
 from .errors import InputError, Location
-from .symbols import CONSTANTS, FUNCTIONS
+from .symbols import CONSTANTS, FUNCTIONS, alias_keywords, real_name, unalias
 
 MAX_LENGTH = 10_000  # characters of one expression
 MAX_DEPTH = 60  # nesting of brackets, calls and powers (a + b + c ... counts as one level)
@@ -134,7 +134,7 @@ def names_in(text: str) -> set[str]:
         tree = ast.parse(code.strip(), mode="eval")
     except (SyntaxError, RecursionError, MemoryError, ValueError):
         return set()
-    return {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
+    return {real_name(node.id) for node in ast.walk(tree) if isinstance(node, ast.Name)}
 
 
 # -- constants as floats ------------------------------------------------------------------------
@@ -297,7 +297,7 @@ class _Builder:
             tail = self.original[:end][-2:]
             tail = tail if tail in ("**", "//") else tail[-1:]
             return end - len(tail), f"incomplete expression: nothing follows '{tail}'"
-        token = _token_at(code, index)
+        token = unalias(_token_at(code, index))
         offset = self._at(index)
         if token == "=":
             return offset, (
@@ -333,7 +333,7 @@ class _Builder:
         return _number(segment.replace("_", ""), self._offset(node))
 
     def visit_Name(self, node: ast.Name, depth: int) -> sp.Expr:
-        name = node.id
+        name = real_name(node.id)
         offset = self._offset(node)
         if name in self.scope:
             value = self.scope[name]
@@ -365,6 +365,8 @@ class _Builder:
             if why:
                 raise _Fail(offset, why)
         hint = suggest(name, [*self.scope, *CONSTANTS])
+        if name == "E":
+            hint = " (Euler's number is written exp(1); a quantity E is declared as a parameter)"
         raise _Fail(offset, f"undefined name '{_shorten(name, 64)}'{hint}")
 
     def visit_UnaryOp(self, node: ast.UnaryOp, depth: int) -> sp.Expr:
@@ -495,7 +497,7 @@ class _Builder:
         offset = self._offset(node)
         if not isinstance(func, ast.Name):
             raise _Fail(offset, "only named functions can be called, like sin(x)")
-        name = func.id
+        name = real_name(func.id)
         if node.keywords:
             raise _Fail(offset, f"{name}() takes no keyword arguments")
         if any(isinstance(a, ast.Starred) for a in node.args):
@@ -529,7 +531,7 @@ class _Builder:
         t = self.time_name
         if len(args) not in (2, 3):
             raise _Fail(offset, f"diff() takes an expression and the time: diff(expr, {t})")
-        if not (isinstance(args[1], ast.Name) and args[1].id == t):
+        if not (isinstance(args[1], ast.Name) and real_name(args[1].id) == t):
             raise _Fail(
                 self._offset(args[1]),
                 f"diff() differentiates with respect to time only: diff(expr, {t})",
@@ -627,7 +629,8 @@ def _rewrite(text: str) -> tuple[str, list[int]]:
             out.append(" " if char in "\n\r" else char)
             offsets.append(i)
     offsets.append(len(text))
-    return "".join(out), offsets
+    # a keyword-name (lambda) becomes an alias of the same length: offsets are unchanged
+    return alias_keywords("".join(out)), offsets
 
 
 def _check_depth(text: str, offsets: list[int]) -> None:

@@ -136,6 +136,9 @@ class _UnicodePrinter(StrPrinter):  # type: ignore[misc]
     def _print_Pi(self, expr: sp.Expr) -> str:
         return "π"
 
+    def _print_Exp1(self, expr: sp.Expr) -> str:
+        return "ℯ"  # Euler's number, never the name E
+
 
 def text_expr(expr: sp.Expr) -> str:
     """One-line Unicode form: ``g·cos(θ) − k·l/m + l·θ̇²``."""
@@ -152,9 +155,14 @@ def latex_expr(expr: sp.Expr) -> str:
     return str(sp.latex(expr, symbol_names=names, mul_symbol=None))
 
 
+class _JsonPrinter(StrPrinter):  # type: ignore[misc]
+    def _print_Exp1(self, expr: sp.Expr) -> str:
+        return "exp(1)"  # Euler's number: 'E' is a user's name like any other
+
+
 def json_expr(expr: sp.Expr) -> str:
     """SymPy syntax that ``sympy.parse_expr`` reads back (no ``^``)."""
-    return str(sp.sstr(expr, order=None))
+    return str(_JsonPrinter({"order": None}).doprint(expr))
 
 
 def _flat_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> list[sp.Expr]:

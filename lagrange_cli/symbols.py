@@ -43,16 +43,37 @@ FUNCTIONS: dict[str, tuple[object, int]] = {
     "Abs": (sp.Abs, 1),
     "sign": (sp.sign, 1),
 }
-CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi, "E": sp.E}
+#: The one constant an expression may name. Euler's number is ``exp(1)``: ``E`` is a name like
+#: any other (Young's modulus, a field), a plain symbol, never SymPy's ``E``.
+CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi}
+
+#: Python keywords a physicist writes as a name (a line density λ). Expressions are read as
+#: Python syntax, so before ``ast.parse`` each such word becomes an alias of the same length
+#: (columns in messages stay right) that no user name can be, since user names start with a
+#: letter; names read back from the tree are mapped back with :func:`real_name`.
+KEYWORD_ALIASES: dict[str, str] = {"lambda": "_lmbda"}
+_KEYWORD_NAMES = {alias: word for word, alias in KEYWORD_ALIASES.items()}
+# a whole word (expressions have no quotes or comments, so a word is a NAME token), not the
+# parameter list of a Python lambda expression ("lambda x: ..."), which stays refused as such
+_KEYWORD_WORD = re.compile(
+    r"(?<![A-Za-z0-9_.])(" + "|".join(KEYWORD_ALIASES) + r")(?![A-Za-z0-9_])(?![\w\s,]*:)"
+)
 
 # Names a user may not give to a coordinate, parameter, definition, particle or time: our own
-# functions and constants, Python keywords (expressions are Python syntax), and the names that
-# ``sympy.parse_expr`` would read as something other than a plain symbol in our JSON output.
-_SYMPY_CLASHES = {"I", "S", "N", "O", "Q", "oo", "zoo", "nan", "diff", "E", "pi"}
-RESERVED = set(FUNCTIONS) | set(CONSTANTS) | _SYMPY_CLASHES | set(keyword.kwlist)
+# functions and constants, Python keywords (expressions are Python syntax) other than those in
+# KEYWORD_ALIASES, and SymPy's infinities. Every other name is a plain real symbol: ``I``, ``E``,
+# ``S``, ``N``, ``O``, ``Q`` included (read JSON back with :func:`lagrange_cli.read_expression`).
+_SYMPY_CLASHES = {"oo", "zoo", "nan", "diff"}
+RESERVED = (set(FUNCTIONS) | set(CONSTANTS) | _SYMPY_CLASHES | set(keyword.kwlist)) - set(
+    KEYWORD_ALIASES
+)
 _RESERVED_PATTERNS = (
     (re.compile(r".*_d+ot\Z"), "names ending in '_dot' or '_ddot' are reserved for velocities"),
     (re.compile(r"lambda_\d+\Z"), "names 'lambda_N' are reserved for constraint multipliers"),
+    (
+        re.compile(r"lambda\d+\Z"),
+        "names 'lambdaN' print as the constraint multipliers 'lambda_N' (λ₁); choose another",
+    ),
     (re.compile(r"p_.+\Z"), "names starting 'p_' are reserved for generalized momenta"),
 )
 _GREEK_LETTERS = {
@@ -76,11 +97,10 @@ def name_problem(name: str) -> str | None:
         return f"'{name}' is reserved: it is a function; choose another name"
     if name in CONSTANTS:
         return f"'{name}' is reserved: it is a constant; choose another name"
-    if keyword.iskeyword(name):
-        example = " (such as 'lam')" if name == "lambda" else ""
+    if keyword.iskeyword(name) and name not in KEYWORD_ALIASES:
         return (
             f"'{name}' is reserved: it is a Python keyword, and expressions are read as Python"
-            f" syntax; choose another name{example}"
+            " syntax; choose another name"
         )
     if name in RESERVED:
         return f"'{name}' is reserved: SymPy reads it as one of its own objects; choose another"
@@ -88,6 +108,23 @@ def name_problem(name: str) -> str | None:
         if pattern.match(name):
             return f"'{name}' is reserved: {why}"
     return None
+
+
+def alias_keywords(text: str) -> str:
+    """``text`` with each keyword-name (``lambda``) replaced by its same-length alias."""
+    return _KEYWORD_WORD.sub(lambda m: KEYWORD_ALIASES[m.group(1)], text)
+
+
+def real_name(identifier: str) -> str:
+    """The user's name behind an identifier read from an aliased text (``_lmbda`` → ``lambda``)."""
+    return _KEYWORD_NAMES.get(identifier, identifier)
+
+
+def unalias(text: str) -> str:
+    """``text`` (a fragment of aliased code, for a message) with the user's words put back."""
+    for alias, word in _KEYWORD_NAMES.items():
+        text = text.replace(alias, word)
+    return text
 
 
 def velocity_name(name: str) -> str:

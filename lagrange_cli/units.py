@@ -33,6 +33,7 @@ import yaml
 
 from .errors import Collector, Diagnostic, InputError, Location
 from .expressions import suggest
+from .symbols import alias_keywords, real_name
 
 if TYPE_CHECKING:
     from .model import System
@@ -528,7 +529,7 @@ class _Checker:
         self.source = spec.source
         self.strict = strict
         self.diagnostics: list[Diagnostic] = []
-        self.dims: dict[str, Dimension | None] = {"pi": DIMENSIONLESS, "E": DIMENSIONLESS}
+        self.dims: dict[str, Dimension | None] = {"pi": DIMENSIONLESS}
         for name, text in units.items():
             try:
                 self.dims[name] = unit_of(text).dimension
@@ -544,12 +545,14 @@ class _Checker:
         spec = self.spec
         severity = "error" if self.strict else "warning"
         coordinates_with_units = {name.value for name, _ in spec.coordinate_units}
+        angles = _angle_names(spec, self.source)
         for q in spec.coordinates:
             if q.value not in coordinates_with_units:
+                unit = "rad" if q.value in angles else "m"
                 self.report(
                     _at(self.source, q),
                     f"coordinate '{q.value}' has no unit (write coordinates as a mapping,"
-                    f" '{q.value}: {{unit: m}}'); terms with it are not checked",
+                    f" '{q.value}: {{unit: {unit}}}'); terms with it are not checked",
                     severity,
                 )
             self.dims.setdefault(q.value, None)
@@ -628,7 +631,7 @@ class _Parsed:
             rewritten.append("**" if char == "^" else " " if char in "\n\r" else char)
             offsets.extend((i, i) if char == "^" else (i,))
         offsets.append(len(text.value))
-        full = "".join(rewritten)
+        full = alias_keywords("".join(rewritten))  # lambda as a name: same length
         stripped = full.strip(" \t\r\n")
         lead = len(full) - len(full.lstrip(" \t\r\n"))
         try:
@@ -740,7 +743,7 @@ class _Walk:
         if isinstance(node, ast.Constant):
             return DIMENSIONLESS
         if isinstance(node, ast.Name):
-            return self.dims.get(node.id)
+            return self.dims.get(real_name(node.id))
         if isinstance(node, ast.UnaryOp):
             return self.visit(node.operand, hint)
         if isinstance(node, ast.BinOp):
@@ -753,7 +756,7 @@ class _Walk:
                 return self.product(node, hint)
             return None
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
-            return self.call(node, node.func.id)
+            return self.call(node, real_name(node.func.id))
         return None
 
     def product(self, node: ast.BinOp, hint: Dimension | None) -> Dimension | None:
@@ -839,6 +842,50 @@ class _Walk:
         if name == "sign":
             return DIMENSIONLESS
         return None
+
+
+_TRIGONOMETRIC = frozenset("sin cos tan sec csc cot".split())  # noqa: SIM905
+
+
+def _angle_names(spec: Spec, source: Source) -> set[str]:
+    """Names used as angles: inside sin, cos, … (directly or through a definition), or as a
+    rigid body's angle or orientation; what a unit-less coordinate's suggested unit rests on."""
+    texts: list[Text] = [e for _, e in spec.definitions]
+    for body in (*spec.particles, *spec.rigid_bodies):
+        texts += [body.mass, *body.position, *body.inertia_components]
+        texts += [t for t in (body.inertia,) if t is not None]
+    texts += [t for t in (spec.kinetic, spec.potential, spec.dissipation) if t is not None]
+    texts += [e for _, e in spec.forces] + list(spec.constraints)
+    direct: list[Text] = [b.angle for b in spec.rigid_bodies if b.angle is not None]
+    for body in spec.rigid_bodies:
+        if body.orientation is not None:
+            direct += list(body.orientation.angles)
+    angles: set[str] = set()
+    for text in direct:
+        parsed = _Parsed.make(text, source)
+        if parsed is not None:
+            angles |= _names(parsed.tree)
+    for text in texts:
+        parsed = _Parsed.make(text, source)
+        if parsed is None:
+            continue
+        for node in ast.walk(parsed.tree):
+            if (
+                isinstance(node, ast.Call)
+                and isinstance(node.func, ast.Name)
+                and node.func.id in _TRIGONOMETRIC
+            ):
+                for arg in node.args:
+                    angles |= _names(arg)
+    uses = {d.value: _Parsed.make(e, source) for d, e in spec.definitions}
+    for name, parsed in reversed(list(uses.items())):  # a definition used as an angle
+        if name in angles and parsed is not None:
+            angles |= _names(parsed.tree)
+    return angles
+
+
+def _names(tree: ast.AST) -> set[str]:
+    return {real_name(n.id) for n in ast.walk(tree) if isinstance(n, ast.Name)}
 
 
 _DIMENSIONLESS_ARGUMENT = frozenset(

@@ -53,7 +53,37 @@ forces: {cse0: math*cos(2*t)}
 initial: {cse0: 0.1, y: 0.5}
 """
 
+# The names physicists write, each a clash somewhere: 'I', 'i', 'j', 'e' (Octave's imaginary
+# unit and Euler's number), 'im', 'e' (Julia), 'lambda' (Python), 'NaN', 'Inf' (Octave, JS),
+# 'E' beside Euler's number exp(1), and 'Q', 'N', 'S', 'O' (SymPy's own objects).
+PHYSICIST = """\
+name: physicist
+coordinates: [I, E, lambda]
+parameters:
+  Q: {value: 2}
+  N: {value: 3}
+  S: {value: 1.5}
+  O: {value: 0.5}
+  e: {value: 1.1}
+  i: {value: 1.2}
+  j: {value: 1.3}
+  im: {value: 0.4}
+  NaN: {value: 0.25}
+  Inf: {value: 0.75}
+  J: {value: 0.1}
+particles:
+  a: {mass: N, position: [I, E, lambda]}
+potential: >-
+  S*I**2/2 + O*E**2/2 + e*lambda**2/2 + i*j*I*E + Q*I*lambda/10 + im*cos(E) + NaN*sin(lambda)
+  + Inf*E*lambda*exp(1) + J*I**4
+dissipation: J*lambda_dot**2/2
+forces: {I: Q*cos(2*t)}
+initial: {I: 0.1, E: 0.2, lambda: 0.3}
+"""
+
 CASES = [
+    ("physicist", "auto"),
+    ("physicist", "never"),
     ("elastic_pendulum", "auto"),
     ("double_pendulum", "auto"),
     ("cart_pole", "auto"),
@@ -71,6 +101,8 @@ CASES = [
 def derivation(name: str, solve: str) -> Derivation:
     if name == "clashing":
         return derive(parse_system(CLASHING, "clashing.yaml"), solve=solve)
+    if name == "physicist":
+        return derive(parse_system(PHYSICIST, "physicist.yaml"), solve=solve)
     return derive(load_system(SYSTEMS / f"{name}.yaml"), solve=solve)
 
 
@@ -212,7 +244,9 @@ def test_js_output_runs_under_node(name: str, solve: str, tmp_path: Path) -> Non
         close(row, reference(d, t, y))
 
 
-OCTAVE_CASES = [c for c in CASES if c[0] in ("elastic_pendulum", "cartesian_pendulum", "clashing")]
+OCTAVE_CASES = [
+    c for c in CASES if c[0] in ("elastic_pendulum", "cartesian_pendulum", "clashing", "physicist")
+]
 
 
 @pytest.mark.parametrize(("name", "solve"), OCTAVE_CASES)

@@ -73,8 +73,8 @@ def error(text: str, scope: dict[str, sp.Expr] | None = None, **kw: Any) -> str:
         ("5.", sp.Integer(5)),
         ("1_000", sp.Integer(1000)),
         ("pi", sp.pi),
-        ("E", sp.E),
-        ("E^x", sp.exp(x)),
+        ("exp(1)", sp.E),
+        ("exp(1)^x", sp.exp(x)),
         ("x_dot*t", x_dot * t),
         ("  a +\n b  ", a + b),
         ("a\t*\tb", a * b),
@@ -172,6 +172,14 @@ def test_diff_uses_the_systems_time_name() -> None:
         ("(x := 1)", "2: error: ':=' not allowed in an expression"),
         ("[i for i in x]", "1: error: comprehensions not allowed in an expression"),
         ("lambda: x", "1: error: lambda not allowed in an expression"),
+        ("lambda x: x", "1: error: lambda not allowed in an expression"),
+        ("E", "1: error: undefined name 'E' (Euler's number is written exp(1); a quantity E is"
+              " declared as a parameter)"),
+        ("I", "1: error: undefined name 'I'"),
+        ("2*lambda +", "10: error: incomplete expression: nothing follows '+'"),
+        ("lambda(x)", "1: error: unsupported function 'lambda' (the functions are sin, cos, tan,"
+                      " sec, csc, cot, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt,"
+                      " Abs, sign and diff)"),
         ("1j*x", "1: error: '1j' cannot appear in an expression (numbers, names and functions"
                  " only)"),
         ("None", "1: error: 'None' cannot appear in an expression (numbers, names and functions"

@@ -3,7 +3,7 @@
 :func:`page` writes the generated JavaScript right-hand side (:mod:`lagrange_cli.codegen`),
 the energy and body positions as JavaScript functions, a classical RK4 integrator and a canvas
 drawing into the template below: no network, no CDN, no build step. The page exposes
-``window.lagrangeState`` ({t, q, qdot, energy}) and ``window.lagrangeStep(dt, n)`` (n RK4 steps
+``window.lagrangeState`` ({t, q, qdot, energy, conserved}) and ``window.lagrangeStep(dt, n)`` (n RK4 steps
 of size dt, deterministic) for tests and scripting.
 
 Drawing: a body's position is projected onto the page as (x, y) for planar positions, (x, z)
@@ -128,11 +128,12 @@ def page(
 
     from .codegen import build_program, emit_js, emit_js_function
     from .numeric import (
-        conserves_energy,
+        conserved_of,
         needed_parameters,
         resolve_initial,
         resolve_parameters,
     )
+    from .render import unicode_name
     from .rigid3d import rotation_matrices
     from .simulate import AXIS_COLORS, OBLIQUE
 
@@ -156,6 +157,18 @@ def page(
         entries += list(rotations[system.bodies[i].name])  # row-major R, columns = body axes
     axes = emit_js_function(system, "bodyAxes", entries or [sp.S.Zero])
     energy = emit_js_function(system, "energy", [derivation.kinetic + derivation.potential])
+    quantities = conserved_of(derivation)
+    conserved = emit_js_function(
+        system, "conserved", [c.expression for c in quantities] or [sp.S.Zero]
+    )
+    readouts = [
+        {
+            "name": c.name,
+            "label": "h" if c.name == "h" else "p_" + unicode_name(c.name[2:]),
+            "totalEnergy": bool(c.equals_total_energy),
+        }
+        for c in quantities
+    ]
     n = system.state.n
     names = [q.name for q in (*system.state.q, *system.state.qd)]
     sliders = [
@@ -185,10 +198,11 @@ def page(
         "oblique": [OBLIQUE[0][1], OBLIQUE[1][1]],
         "axisColors": list(AXIS_COLORS),
         "sliders": sliders,
-        "conservesEnergy": conserves_energy(derivation),
+        "conservesEnergy": any(c["totalEnergy"] for c in readouts),
+        "conserved": readouts,
         "mode": program.mode,
     }
-    script = "\n".join([rhs, positions, axes, energy])
+    script = "\n".join([rhs, positions, axes, energy, conserved])
     text = _TEMPLATE.replace("@@TITLE@@", html.escape(system.title or system.name))
     text = text.replace("/*@@CONFIG@@*/", _script_json(config))
     # User text reaches the script only in comments; keep it from ending or re-opening a script.
@@ -429,10 +443,16 @@ const CONFIG = /*@@CONFIG@@*/;
       else ctx.arc(toX(p.x), toY(p.y), r, 0, 2 * Math.PI);
       ctx.fill();
     });
-    const e = energy(t, y, params)[0];
-    document.getElementById("readout").textContent =
-      "t = " + t.toFixed(3) + " s\nE = T + U = " + e.toPrecision(10) +
-      (CONFIG.conservesEnergy ? "" : "\n(energy is not conserved here)");
+    // the conserved quantities, each with its drift from t = 0; T + U only where it is h
+    const now = conserved(t, y, params);
+    const lines = ["t = " + t.toFixed(3) + " s"];
+    CONFIG.conserved.forEach((c, i) => {
+      const label = c.name === "h" ? (c.totalEnergy ? "h = T + U" : "h (≠ T + U)") : c.label;
+      const drift = Math.abs(now[i] - start[i]) / (Math.abs(start[i]) > 1e-12 ? Math.abs(start[i]) : 1);
+      lines.push(label + " = " + now[i].toPrecision(10) + "  (drift " + drift.toExponential(1) + ")");
+    });
+    if (CONFIG.conserved.length === 0) lines.push("(nothing is conserved here)");
+    document.getElementById("readout").textContent = lines.join("\n");
     document.getElementById("error").textContent = failed;
   }
 
@@ -448,9 +468,11 @@ const CONFIG = /*@@CONFIG@@*/;
     requestAnimationFrame(frame);
   }
 
+  let start = [];
   function reset() {
     y = y0.slice();
     t = 0;
+    start = conserved(0, y, params);
     failed = "";
     trails = CONFIG.bodies.map(() => []);
     fitView();
@@ -482,6 +504,7 @@ const CONFIG = /*@@CONFIG@@*/;
       out.textContent = v.toPrecision(4);
       if (spec.kind === "parameter") {
         params[spec.name] = v;
+        start = conserved(t, y, params);  // a new system: drift counts from here
       } else {
         y0[CONFIG.names.indexOf(spec.name)] = v;
         reset();
@@ -501,7 +524,13 @@ const CONFIG = /*@@CONFIG@@*/;
   CONFIG.sliders.forEach(addSlider);
 
   Object.defineProperty(window, "lagrangeState", {
-    get: () => ({ t: t, q: y.slice(0, n), qdot: y.slice(n), energy: energy(t, y, params)[0] }),
+    get: () => {
+      const values = conserved(t, y, params);
+      const named = {};
+      CONFIG.conserved.forEach((c, i) => { named[c.name] = values[i]; });
+      return { t: t, q: y.slice(0, n), qdot: y.slice(n), energy: energy(t, y, params)[0],
+               conserved: named };
+    },
   });
   // Deterministic stepping for tests and scripts: pause, then n RK4 steps of size dt.
   window.lagrangeStep = function (dt, count) {

@@ -5,7 +5,8 @@
   momentum p_q = ∂L/∂q̇ is conserved (Goldstein §2.6).
 - The *energy function* h = Σ q̇_i ∂L/∂q̇_i − L obeys dh/dt = −∂L/∂t + Σ q̇_i (Q_i − ∂R/∂q̇_i)
   + Σ_j λ_j ∂f_j/∂t (Goldstein §2.7), so it is conserved when L has no explicit time
-  dependence, nothing dissipates or drives the system and the constraints are fixed in time.
+  dependence, nothing dissipates, the generalized forces do no work (Σ Q_i q̇_i ≡ 0: none, or a
+  magnetic or gyroscopic force) and the constraints are fixed in time.
   h = T + U exactly when T is a homogeneous quadratic form in the velocities and U does not
   depend on them — not, for example, on a hoop spinning at a fixed rate, where h = T₂ − T₀ + U.
 
@@ -116,13 +117,22 @@ def _energy(d: Derivation) -> tuple[Conserved | None, str]:
     if system.dissipation != 0:
         reasons.append("the system is damped (R ≠ 0)")
     forced = [q.name for q, f in zip(s.q, system.forces, strict=True) if f != 0]
-    if forced:
+    # dh/dt gains the power P = Σ Q_i q̇_i of the generalized forces: a force that does no work
+    # (P ≡ 0, a magnetic force q B (ẏ, −ẋ), a gyroscopic coupling) leaves h conserved
+    power = sum((f * v for f, v in zip(system.forces, s.qd, strict=True)), sp.S.Zero)
+    work_free = bool(forced) and _is_zero(power) is True
+    if forced and not work_free:
         reasons.append("a generalized force acts on " + ", ".join(forced))
     if any(s.time in f.free_symbols for f in system.constraints):
         reasons.append("a constraint moves with time")
     if reasons:
         return None, "; ".join(reasons)
     cause = "L does not depend on time, and no dissipation, force or moving constraint acts"
+    if work_free:
+        cause = (
+            "L does not depend on time, no dissipation or moving constraint acts, and the"
+            f" generalized forces on {', '.join(forced)} do no work (Σ Q·q̇ = 0)"
+        )
     total = _is_total_energy(d)
     if total is True:
         expression = d.kinetic + d.potential

@@ -118,14 +118,19 @@ def resolve_initial(system: System, overrides: Sequence[str] = ()) -> list[float
 
 
 def conserves_energy(derivation: Derivation) -> bool:
-    """True when T + U is a constant of the motion: no dissipation, forces or explicit time."""
-    system = derivation.system
-    time = system.state.time
-    if system.dissipation != 0 or any(f != 0 for f in system.forces):
-        return False
-    if time in derivation.lagrangian.free_symbols:
-        return False
-    return not any(time in c.free_symbols for c in system.constraints)
+    """True when T + U is a constant of the motion: when it is the conserved energy function h.
+
+    Not where h is conserved but differs from T + U (a velocity-dependent potential, a rotating
+    frame): there the drift of h, not of T + U, measures the integration.
+    """
+    return any(c.kind == "energy" and c.equals_total_energy for c in conserved_of(derivation))
+
+
+def conserved_of(derivation: Derivation) -> tuple[Any, ...]:
+    """The conserved quantities of ``derivation`` (:func:`lagrange_cli.conserved.conserved_quantities`)."""
+    from .conserved import conserved_quantities
+
+    return conserved_quantities(derivation).quantities
 
 
 def needed_parameters(derivation: Derivation) -> set[str]:
@@ -164,6 +169,10 @@ class Model:
     positions: Callable[[Any, Any], list[Any]]
     conserves_energy: bool
     source: str
+    #: names of the conserved quantities (``h``, ``p_phi``), and ``conserved(t, Y)`` → their
+    #: values along a trajectory, an array (len(conserved_names), N)
+    conserved_names: tuple[str, ...] = ()
+    conserved: Callable[[Any, Any], Any] | None = None
 
     @property
     def n(self) -> int:
@@ -189,6 +198,8 @@ def build_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
     args = (s.time, *s.q, *s.qd)
     values = {p.symbol: parameters[p.name] for p in system.parameters if p.name in parameters}
     energy_fn = _vectorized([derivation.kinetic + derivation.potential], args, values)
+    quantities = conserved_of(derivation)
+    conserved_fn = _vectorized([c.expression for c in quantities], args, values)
     constraint_fn = _vectorized(list(system.constraints), args, values)
     bodies = system.bodies
     position_fns = [_vectorized(list(b.position), args, values) for b in bodies]
@@ -210,8 +221,10 @@ def build_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
         energy=energy,
         constraints=constraint_fn,
         positions=positions,
-        conserves_energy=conserves_energy(derivation),
+        conserves_energy=any(c.kind == "energy" and c.equals_total_energy for c in quantities),
         source=source,
+        conserved_names=tuple(c.name for c in quantities),
+        conserved=conserved_fn,
     )
 
 

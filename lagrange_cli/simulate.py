@@ -2,7 +2,9 @@
 
 :func:`simulate` calls SciPy's ``solve_ivp`` (default DOP853, an explicit 8th-order method, at
 rtol 1e-11, atol 1e-12), samples the solution on a regular grid through the method's dense
-output and measures the energy drift (where T + U is conserved) and the constraint drift.
+output and measures the drift of each conserved quantity (the energy function h, whether or not
+it equals T + U, and each conserved momentum), the energy drift (only where T + U is that h) and
+the constraint drift.
 :func:`write_result` writes CSV, JSON or NPZ by the file's extension (always atomically);
 :func:`plot` draws coordinates against time, phase portraits and particle paths with
 matplotlib's headless Agg backend.
@@ -40,19 +42,31 @@ class Result:
     method: str
     rtol: float
     atol: float
-    energy_drift: float | None  # max |E − E0| / scale, None where energy is not conserved
+    energy_drift: float | None  # max |E − E0| / scale, None where T + U is not the conserved h
     constraint_drift: float | None  # max |f_j(q, t)| over the trajectory, None without constraints
     messages: tuple[str, ...] = field(default=())
+    #: conserved quantity (``h``, ``p_phi``) → its values (N,), and → its relative drift
+    conserved: dict[str, Any] = field(default_factory=dict)
+    conserved_drift: dict[str, float] = field(default_factory=dict)
 
     @property
     def columns(self) -> tuple[str, ...]:
-        return ("t", *self.model.names, "energy")
+        return ("t", *self.model.names, "energy", *self.conserved_columns.values())
+
+    @property
+    def conserved_columns(self) -> dict[str, str]:
+        """Conserved quantity → its column: its own name (``h``, ``p_phi``), except that ``h``
+        is ``energy_function`` where a coordinate is named h."""
+        taken = set(self.model.names) | {"t", "energy"}
+        return {
+            name: "energy_function" if name in taken else name for name in self.conserved
+        }
 
     def table(self) -> Any:
-        """The (N, 2n + 2) array of the columns."""
+        """The (N, 2n + 2 + k) array of the columns (k conserved quantities)."""
         import numpy as np
 
-        return np.column_stack([self.t, self.y, self.energy])
+        return np.column_stack([self.t, self.y, self.energy, *self.conserved.values()])
 
     def summary(self) -> str:
         """One line for stderr: samples, steps, final time, drifts."""
@@ -64,8 +78,14 @@ class Result:
         ]
         if self.energy_drift is not None:
             parts.append(f"relative energy drift {self.energy_drift:.2e}")
+        elif "h" in self.conserved:
+            parts.append("T + U not conserved (h ≠ T + U)")
         else:
             parts.append("energy not conserved (dissipation, forces or explicit time dependence)")
+        for name, drift in self.conserved_drift.items():
+            if name == "h" and self.energy_drift is not None:
+                continue  # h = T + U: said as the energy drift
+            parts.append(f"relative drift of {name} {drift:.2e}")
         if self.constraint_drift is not None:
             parts.append(f"constraint drift {self.constraint_drift:.2e}")
         return "; ".join(parts)
@@ -146,10 +166,12 @@ def simulate(
     energy = model.energy(grid, y)
     energy_drift = None
     if model.conserves_energy:
-        scale = abs(float(energy[0]))
-        if scale < 1e-12:
-            scale = max(float(np.max(np.abs(energy))), 1.0)
-        energy_drift = float(np.max(np.abs(energy - energy[0]))) / scale
+        energy_drift = relative_drift(energy)
+    conserved: dict[str, Any] = {}
+    if model.conserved is not None and model.conserved_names:
+        values = model.conserved(grid, y)
+        conserved = {name: values[i] for i, name in enumerate(model.conserved_names)}
+    conserved_drift = {name: relative_drift(v) for name, v in conserved.items()}
     constraint_drift = None
     if model.derivation.system.constraints:
         constraint_drift = float(np.max(np.abs(model.constraints(grid, y))))
@@ -166,7 +188,19 @@ def simulate(
         energy_drift=energy_drift,
         constraint_drift=constraint_drift,
         messages=tuple(messages),
+        conserved=conserved,
+        conserved_drift=conserved_drift,
     )
+
+
+def relative_drift(values: Any) -> float:
+    """max |v(t) − v(0)| / |v(0)|, or / max(max |v|, 1) where v(0) is (nearly) zero."""
+    import numpy as np
+
+    scale = abs(float(values[0]))
+    if scale < 1e-12:
+        scale = max(float(np.max(np.abs(values))), 1.0)
+    return float(np.max(np.abs(values - values[0]))) / scale
 
 
 def _system_file(model: Model) -> str:
@@ -187,6 +221,8 @@ def column_units(result: Result) -> dict[str, str]:
     out = {"t": units.get(system.state.time.name, "")}
     out.update({name: units.get(name, "") for name in result.model.names})
     out["energy"] = ENERGY_UNIT
+    if "h" in result.conserved:
+        out[result.conserved_columns["h"]] = ENERGY_UNIT
     return {name: unit for name, unit in out.items() if unit}
 
 
@@ -221,6 +257,8 @@ def to_json(result: Result) -> str:
         "evaluations": result.evaluations,
         "energy_drift": result.energy_drift,
         "constraint_drift": result.constraint_drift,
+        "conserved_drift": result.conserved_drift,
+        "conserved_columns": result.conserved_columns,
         "units": column_units(result),
     }
     return json.dumps(data, allow_nan=False) + "\n"

@@ -140,7 +140,21 @@ def test_page_matches_simulate(
     row = simulated(name, t_end, *sets)
     n = len(state["q"])
     np.testing.assert_allclose(state["q"] + state["qdot"], row[1 : 1 + 2 * n], rtol=0, atol=1e-6)
-    assert state["energy"] == pytest.approx(row[-1], abs=1e-6)
+    assert state["energy"] == pytest.approx(row[1 + 2 * n], abs=1e-6)
+    assert browser.errors() == []
+
+
+def test_readout_shows_the_conserved_quantities(browser: Browser, tmp_path: Path) -> None:
+    # a charge in a magnetic field: h is conserved, T + U is not, and the page says so
+    browser.events.clear()
+    browser.open(write_page(tmp_path, "charged_particle_magnetic"))
+    state = browser.evaluate(
+        "window.lagrangePause(), window.lagrangeReset(), window.lagrangeStep(1e-3, 1000)"
+    )
+    row = simulated("charged_particle_magnetic", 1.0)
+    assert state["conserved"]["h"] == pytest.approx(row[-1], abs=1e-6)
+    text = browser.evaluate("document.getElementById('readout').textContent")
+    assert "h (≠ T + U) = " in text and "E = T + U" not in text
     assert browser.errors() == []
 
 

@@ -3,8 +3,8 @@
 :func:`page` writes the generated JavaScript right-hand side (:mod:`lagrange_cli.codegen`),
 the energy and body positions as JavaScript functions, a classical RK4 integrator and a canvas
 drawing into the template below: no network, no CDN, no build step. The page exposes
-``window.lagrangeState`` ({t, q, qdot, energy, conserved}) and ``window.lagrangeStep(dt, n)`` (n RK4 steps
-of size dt, deterministic) for tests and scripting.
+``window.lagrangeState`` ({t, q, qdot, energy, conserved}) and ``window.lagrangeStep(dt, n)``
+(n RK4 steps of size dt, deterministic) for tests and scripting.
 
 Drawing: a body's position is projected onto the page as (x, y) for planar positions, (x, z)
 for three components (z is usually the vertical) and (x, 0) on a line. Each body is joined to
@@ -448,8 +448,10 @@ const CONFIG = /*@@CONFIG@@*/;
     const lines = ["t = " + t.toFixed(3) + " s"];
     CONFIG.conserved.forEach((c, i) => {
       const label = c.name === "h" ? (c.totalEnergy ? "h = T + U" : "h (≠ T + U)") : c.label;
-      const drift = Math.abs(now[i] - start[i]) / (Math.abs(start[i]) > 1e-12 ? Math.abs(start[i]) : 1);
-      lines.push(label + " = " + now[i].toPrecision(10) + "  (drift " + drift.toExponential(1) + ")");
+      const scale = Math.abs(start[i]) > 1e-12 ? Math.abs(start[i]) : 1;
+      const drift = Math.abs(now[i] - start[i]) / scale;
+      lines.push(label + " = " + now[i].toPrecision(10) +
+        "  (drift " + drift.toExponential(1) + ")");
     });
     if (CONFIG.conserved.length === 0) lines.push("(nothing is conserved here)");
     document.getElementById("readout").textContent = lines.join("\n");

@@ -127,7 +127,7 @@ def conserves_energy(derivation: Derivation) -> bool:
 
 
 def conserved_of(derivation: Derivation) -> tuple[Any, ...]:
-    """The conserved quantities of ``derivation`` (:func:`lagrange_cli.conserved.conserved_quantities`)."""
+    """The conserved quantities of ``derivation`` (:func:`.conserved.conserved_quantities`)."""
     from .conserved import conserved_quantities
 
     return conserved_quantities(derivation).quantities

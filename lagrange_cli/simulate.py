@@ -58,9 +58,7 @@ class Result:
         """Conserved quantity → its column: its own name (``h``, ``p_phi``), except that ``h``
         is ``energy_function`` where a coordinate is named h."""
         taken = set(self.model.names) | {"t", "energy"}
-        return {
-            name: "energy_function" if name in taken else name for name in self.conserved
-        }
+        return {name: "energy_function" if name in taken else name for name in self.conserved}
 
     def table(self) -> Any:
         """The (N, 2n + 2 + k) array of the columns (k conserved quantities)."""

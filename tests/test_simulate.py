@@ -155,9 +155,10 @@ def test_cli_writes_csv_to_stdout_with_summary_on_stderr() -> None:
     )
     assert code == 0, err
     lines = out.splitlines()
-    assert lines[0] == "t [s],theta [rad],theta_dot [rad/s],energy [J]"
+    assert lines[0] == "t [s],theta [rad],theta_dot [rad/s],energy [J],h [J]"
     assert len(lines) == 4
-    t, theta, theta_dot, energy = map(float, lines[1].split(","))
+    t, theta, theta_dot, energy, h = map(float, lines[1].split(","))
+    assert h == energy  # h = T + U here
     assert (t, theta, theta_dot) == (0.0, 1.0, 0.0)
     assert energy == pytest.approx(-9.81 * math.cos(1.0), rel=1e-15)
     assert "simulated simple_pendulum to t = 1: 3 samples" in err
@@ -173,7 +174,7 @@ def test_cli_json_npz_and_plot(tmp_path: Path) -> None:
     assert code == 0, err
     assert out == ""
     data = json.loads((tmp_path / "a.json").read_text())
-    assert data["columns"] == ["t", "l", "theta", "l_dot", "theta_dot", "energy"]
+    assert data["columns"] == ["t", "l", "theta", "l_dot", "theta_dot", "energy", "h"]
     assert len(data["values"]["t"]) == 201
     assert data["parameters"] == {"m": 1.0, "g": 9.81, "k": 40.0}
     assert data["energy_drift"] < 1e-8
@@ -247,15 +248,16 @@ def test_csv_header_and_json_carry_the_declared_units(tmp_path: Path) -> None:
     code, out, err = invoke("simulate", system, "--t-end", "0.5", "--dt", "0.5")
     assert code == 0, err
     assert out.splitlines()[0] == (
-        "t [s],l [m],theta [rad],l_dot [m/s],theta_dot [rad/s],energy [J]"
+        "t [s],l [m],theta [rad],l_dot [m/s],theta_dot [rad/s],energy [J],h [J]"
     )
     code, _, err = invoke("simulate", system, "--t-end", "0.5", "-o", str(tmp_path / "a.json"))
     assert code == 0, err
     data = json.loads((tmp_path / "a.json").read_text())
     assert data["units"] == {
-        "t": "s", "l": "m", "theta": "rad", "l_dot": "m/s", "theta_dot": "rad/s", "energy": "J"
+        "t": "s", "l": "m", "theta": "rad", "l_dot": "m/s", "theta_dot": "rad/s", "energy": "J",
+        "h": "J",
     }  # fmt: skip
-    assert data["columns"] == ["t", "l", "theta", "l_dot", "theta_dot", "energy"]
+    assert data["columns"] == ["t", "l", "theta", "l_dot", "theta_dot", "energy", "h"]
     code, _, err = invoke("simulate", system, "--t-end", "0.5", "-o", str(tmp_path / "a.npz"))
     assert code == 0, err
     with np.load(tmp_path / "a.npz", allow_pickle=False) as arrays:
@@ -267,7 +269,7 @@ def test_a_file_without_units_keeps_the_plain_header(tmp_path: Path) -> None:
     path.write_text(UNITLESS_SPRING)
     code, out, err = invoke("simulate", str(path), "--t-end", "1", "--dt", "1")
     assert code == 0, err
-    assert out.splitlines()[0] == "t,x,x_dot,energy"
+    assert out.splitlines()[0] == "t,x,x_dot,energy,h"
     assert float(out.splitlines()[-1].split(",")[1]) == pytest.approx(math.cos(2.0), abs=1e-10)
     code, _, err = invoke("simulate", str(path), "--t-end", "1", "-o", str(tmp_path / "a.json"))
     assert code == 0, err

@@ -8,6 +8,7 @@ problems of a file in one pass; the result, :class:`System`, is immutable and is
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,7 +22,9 @@ from .symbols import State, acceleration_name, name_problem, velocity_name
 from .units import declared_units
 from .yamlsource import Source, read_source
 
-MAX_DEFINITION_SIZE = 20_000  # tree nodes of a definition, earlier definitions substituted
+MAX_DEFINITION_SIZE = 20_000
+# a number then a unit, as in '9.81 m/s^2' or '0.5*kg' (the unit is checked with parse_unit)
+_NUMBER_AND_UNIT = re.compile(r"\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*\*?\s*([A-Za-z].*)\Z")  # tree nodes of a definition, earlier definitions substituted
 
 
 @dataclass(frozen=True)
@@ -178,6 +181,8 @@ class _Builder:
         # so that using one is reported at its own column
         self.static_scope = {k: v for k, v in self.scope.items() if k not in velocities}
         values = self._parameter_values(parameters)
+        self.symbol_values = {sym: sp.Float(values[sym.name]) for _, sym in parameters
+                              if sym.name in values}  # fmt: skip
         self.later = {d.value: d for d, _ in spec.definitions}
         self.uses = {d.value: names_in(e.value) for d, e in spec.definitions}
 
@@ -392,6 +397,17 @@ class _Builder:
         if mass is not None and mass.is_nonpositive:
             self.errors.error(self.loc(spec.mass), f"{what} must be positive, got {mass}")
             mass = None
+        elif mass is not None and mass.free_symbols <= set(self.symbol_values):
+            try:
+                value = to_float(mass.xreplace(self.symbol_values))
+            except (TypeError, ValueError):
+                value = math.nan
+            if value <= 0:
+                self.errors.error(
+                    self.loc(spec.mass),
+                    f"{what} is {value:g} at the parameter values: a mass must be positive",
+                )
+                mass = None
         position = [self.expr(p, f"position of '{label}'", velocities=False) for p in spec.position]
         inertia = angle = None
         if spec.inertia is not None and spec.angle is not None:
@@ -461,7 +477,7 @@ class _Builder:
         try:
             expr = parse_expression(text.value, scope, self.where(text), unknown=unknown)
         except InputError as error:
-            self.errors.extend(error)
+            self.errors.extend(self._unit_in_value(text, what) or error)
             return None
         if expr.free_symbols & self.poisoned:
             return None  # uses a value that failed: already reported
@@ -475,6 +491,31 @@ class _Builder:
             return None
         return value
 
+    def _unit_in_value(self, text: Text, what: str) -> InputError | None:
+        """A value written with its unit (``9.81 m/s^2``): say where the unit belongs."""
+        from .units import parse_unit
+
+        match = _NUMBER_AND_UNIT.match(text.value)
+        if match is None:
+            return None
+        number, unit = match.group(1), match.group(2).strip()
+        try:
+            parse_unit(unit)
+        except InputError:
+            return None
+        name = what.rsplit(" ", 1)[-1].strip("'")
+        if what.startswith("initial value"):
+            fix = (
+                f"an initial value is a number in the coordinate's unit, declared under"
+                f" 'coordinates' ({name.removesuffix('_dot')}: {{unit: ...}})"
+            )
+        else:
+            fix = f"the unit belongs in 'unit:' ({name}: {{value: {number}, unit: {unit}}})"
+        return InputError(
+            self.where(text)(match.start(2)),
+            f"{what} is a number followed by a unit ('{unit}'): {fix}",
+        )
+
     def _parameter_values(
         self, parameters: list[tuple[ParameterSpec, sp.Symbol]]
     ) -> dict[str, float]:
@@ -483,6 +524,9 @@ class _Builder:
                    for _, sym in parameters}  # fmt: skip
         pending.update({name: "is not a parameter with a value" for name in self.state.names()})
         self.failed: dict[str, sp.Expr] = {}  # stand-ins for values that failed
+        masses: dict[str, str] = {}  # a parameter that is a body's mass (all of it) -> the body
+        for body in (*self.spec.particles, *self.spec.rigid_bodies):
+            masses.setdefault(body.mass.value.strip(), body.name.value)
         for p, sym in parameters:
             if p.value is None:
                 pending[sym.name] = "has no value"
@@ -490,6 +534,13 @@ class _Builder:
             known: dict[str, sp.Expr] = {k: sp.Float(v) for k, v in values.items()}
             known.update(self.failed)
             value = self.number(p.value, known, f"value of '{sym.name}'", pending)
+            if value is not None and value <= 0 and sym.name in masses:
+                self.errors.error(
+                    self.loc(p.value),
+                    f"parameter '{sym.name}' is the mass of '{masses[sym.name]}', and a mass must"
+                    f" be positive, but its value is {value:g}",
+                )
+                value = None
             if value is not None and p.positive and value <= 0:
                 self.errors.error(
                     self.loc(p.value),

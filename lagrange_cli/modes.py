@@ -190,6 +190,39 @@ class _Problem:
         return tidy(value - 2 * sp.pi * turns) if turns else value
 
 
+def _stop_driving(problem: _Problem, time: sp.Symbol) -> str:
+    """How to make the equations autonomous with ``--set``: the parameters that, set to zero
+    one at a time, take the time out of M and F (a driving amplitude such as tau0)."""
+    timed = [e for e in (*problem.M, *problem.F) if time in e.free_symbols]
+    settable = {p.symbol for p in problem.d.system.parameters} - set(problem.settings)
+    if time not in problem.M.free_symbols:
+        settable -= problem.M.free_symbols  # not the masses and lengths of an inertia
+    candidates = sorted({x for e in timed for x in e.free_symbols} & settable, key=str)
+    enough = []
+    for p in candidates:
+        stopped = [tidy(e.xreplace({p: sp.S.Zero})) for e in timed]
+        if all(time not in e.free_symbols and not e.has(*_NOT_FINITE) for e in stopped):
+            enough.append(p.name)
+    positive = {p.name for p in problem.d.system.parameters if p.symbol.is_positive}
+    free = [name for name in enough if name not in positive]
+    if free:
+        options = " or ".join(f"--set {name}=0" for name in free)
+        return f"stop the driving with {options}"
+    if enough:
+        name = enough[0]
+        return (
+            f"stop the driving with --set {name}=0, after giving '{name}' 'positive: false'"
+            " in the file"
+        )
+    if candidates:
+        names = ", ".join(p.name for p in candidates)
+        return f"set driving terms to zero with --set; time enters with {names}"
+    return "set driving terms to zero with --set"
+
+
+_NOT_FINITE = (sp.zoo, sp.nan, sp.oo, -sp.oo)
+
+
 def analyse(
     d: Derivation,
     *,
@@ -211,7 +244,7 @@ def analyse(
         raise InputError(
             _where(d),
             f"the equations of motion depend explicitly on time ({s.time.name}): a driven or"
-            " moving system has no fixed equilibria (set driving terms to zero with --set)",
+            f" moving system has no fixed equilibria ({_stop_driving(problem, s.time)})",
         )
     notes: list[str] = []
     equilibria = _equilibria(problem, notes)

@@ -257,6 +257,12 @@ def validate(source: Source, default_name: str, errors: Collector | None = None)
     return Spec(source=source, root=root, name=str(name), **fields)  # type: ignore[arg-type]
 
 
+def _shown(node: yaml.Node) -> str:
+    """A key as a message shows it: cut to 64 characters."""
+    name = str(getattr(node, "value", ""))
+    return name if len(name) <= 64 else name[:61] + "..."
+
+
 class _Validator:
     def __init__(self, source: Source, errors: Collector):
         self.source = source
@@ -268,8 +274,10 @@ class _Validator:
 
     # -- shapes ----------------------------------------------------------------------------
     def mapping_items(
-        self, node: yaml.MappingNode, keys: tuple[Key, ...], what: str
+        self, node: yaml.MappingNode, keys: tuple[Key, ...], what: str, owner: str = ""
     ) -> dict[str, yaml.Node]:
+        """The items of ``node`` by key; unknown and missing keys are reported (a missing key
+        as "particle 'block' has no 'mass'" when the ``owner`` is named)."""
         known = {k.name: k for k in keys}
         out: dict[str, yaml.Node] = {}
         for key_node, value in node.value:
@@ -286,7 +294,10 @@ class _Validator:
             out[name] = value
         for k in keys:
             if k.required and k.name not in out:
-                self.fail(node, f"missing required {what} '{k.name}'")
+                if owner:
+                    self.fail(node, f"{owner} has no '{k.name}'")
+                else:
+                    self.fail(node, f"missing required {what} '{k.name}'")
         return out
 
     def scalar(self, node: yaml.Node, what: str) -> Text | None:
@@ -471,7 +482,8 @@ class _Validator:
                 continue
             singular = {"particles": "particle", "rigid_bodies": "rigid body"}.get(what, what)
             known = len(self.errors.diagnostics)
-            items = self.mapping_items(value, keys, f"key of {singular}")
+            owner = f"{singular} '{_shown(key_node)}'"
+            items = self.mapping_items(value, keys, f"key of {singular}", owner)
             misspelt = len(self.errors.diagnostics) > known
             if any(k.required and k.name not in items for k in keys):
                 continue

@@ -160,7 +160,7 @@ def test_every_error_of_a_file_in_one_pass(tmp_path: Path) -> None:
     assert lines == [
         f"{bad}:2:1: error: unknown key 'mases'"
         " (docs/system-file.md lists the keys of a system file)",
-        f"{bad}:4:6: error: missing required key of particle 'position'",
+        f"{bad}:4:6: error: particle 'a' has no 'position'",
         f"{bad}:4:16: error: unknown key of particle 'postion' (did you mean 'position'?)",
         f"{bad}:5:1: error: unknown key 'force' (did you mean 'forces'?)",
     ]

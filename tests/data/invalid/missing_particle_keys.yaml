@@ -1,4 +1,4 @@
-# expect: 4:6: error: missing required key of particle 'position'
+# expect: 4:6: error: particle 'p' has no 'position'
 coordinates: [x]
 particles:
   p: {mass: 1}

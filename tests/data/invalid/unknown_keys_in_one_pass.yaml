@@ -1,5 +1,5 @@
 # expect: 8:7: error: unknown parameter key 'valeu' (did you mean 'value'?)
-# expect: 10:6: error: missing required key of particle 'position'
+# expect: 10:6: error: particle 'p' has no 'position'
 # expect: 10:16: error: unknown key of particle 'postion' (did you mean 'position'?)
 # expect: 10:30: error: unknown key of particle 'colour' (expected mass, position)
 # expect: 11:1: error: unknown key 'force' (did you mean 'forces'?)

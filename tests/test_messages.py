@@ -1,0 +1,93 @@
+"""Messages that name their thing: exact text, location and exit status (see also the golden
+files ``tests/data/invalid/``: particle_without_mass, mass_negative, value_with_unit)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from click.testing import CliRunner
+
+from lagrange_cli.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+
+DRIVEN = """\
+coordinates: [theta]
+parameters:
+  m: {value: 1.0}
+  l: {value: 1.0}
+  g: {value: 9.81}
+  tau0: {value: 0.5, positive: false}
+  w: {value: 2.0}
+particles: {bob: {mass: m, position: [l*sin(theta), -l*cos(theta)]}}
+potential: -m*g*l*cos(theta)
+forces: {theta: tau0*cos(w*t)}
+initial: {theta: 0.1}
+"""
+
+
+def invoke(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(main, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_modes_names_the_parameter_that_stops_the_driving(tmp_path: Path) -> None:
+    path = tmp_path / "driven.yaml"
+    path.write_text(DRIVEN)
+    code, out, err = invoke("modes", str(path))
+    assert code == 2 and out == ""
+    assert err == (
+        f"{path}: error: the equations of motion depend explicitly on time (t): a driven or"
+        " moving system has no fixed equilibria (stop the driving with --set tau0=0)\n"
+    )
+    code, out, err = invoke("modes", str(path), "--set", "tau0=0")
+    assert code == 0, err
+    assert "θ = 0   stable" in out and "With tau0 = 0 (--set)." in out
+
+
+def test_modes_on_a_positive_amplitude_says_to_declare_it_first() -> None:
+    code, _, err = invoke("modes", str(ROOT / "systems" / "kapitza_pendulum.yaml"))
+    assert code == 2
+    assert err.endswith(
+        "(stop the driving with --set a=0, after giving 'a' 'positive: false' in the file)\n"
+    )
+
+
+UNITLESS = """\
+coordinates: [x, theta, phi]
+parameters: {m: 1, l: 1, g: 9.8}
+definitions:
+  px: x + l*sin(theta)
+  turn: 2*phi
+particles:
+  cart: {mass: m, position: [x, 0]}
+  bob: {mass: m, position: [px, -l*cos(theta) + cos(turn)]}
+potential: -m*g*l*cos(theta)
+"""
+
+
+def test_strict_units_suggests_rad_for_an_angle_and_m_otherwise(tmp_path: Path) -> None:
+    path = tmp_path / "u.yaml"
+    path.write_text(UNITLESS)
+    code, _, err = invoke("check", str(path), "--strict-units")
+    assert code == 2
+    lines = err.splitlines()
+    assert lines[:3] == [
+        f"{path}:1:15: error: coordinate 'x' has no unit (write coordinates as a mapping,"
+        " 'x: {unit: m}'); terms with it are not checked",
+        f"{path}:1:18: error: coordinate 'theta' has no unit (write coordinates as a mapping,"
+        " 'theta: {unit: rad}'); terms with it are not checked",
+        f"{path}:1:25: error: coordinate 'phi' has no unit (write coordinates as a mapping,"
+        " 'phi: {unit: rad}'); terms with it are not checked",
+    ]
+
+
+def test_a_rigid_body_angle_is_an_angle(tmp_path: Path) -> None:
+    path = tmp_path / "disc.yaml"
+    path.write_text(
+        "coordinates: [s, a]\nparameters: {m: 1, R: 1}\n"
+        "rigid_bodies: {disc: {mass: m, position: [s, 0], inertia: m*R**2/2, angle: a}}\n"
+    )
+    code, _, err = invoke("check", str(path), "--strict-units")
+    assert code == 2
+    assert "'s: {unit: m}'" in err and "'a: {unit: rad}'" in err

@@ -22,9 +22,11 @@ from .symbols import State, acceleration_name, name_problem, velocity_name
 from .units import declared_units
 from .yamlsource import Source, read_source
 
-MAX_DEFINITION_SIZE = 20_000
+MAX_DEFINITION_SIZE = 20_000  # tree nodes of a definition, earlier definitions substituted
 # a number then a unit, as in '9.81 m/s^2' or '0.5*kg' (the unit is checked with parse_unit)
-_NUMBER_AND_UNIT = re.compile(r"\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*\*?\s*([A-Za-z].*)\Z")  # tree nodes of a definition, earlier definitions substituted
+_NUMBER_AND_UNIT = re.compile(
+    r"\s*([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)\s*\*?\s*([A-Za-z].*)\Z", re.DOTALL
+)
 
 
 @dataclass(frozen=True)

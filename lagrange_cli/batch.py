@@ -233,6 +233,7 @@ def work(
         if not derive:
             return Outcome(job, meta=meta)
         meta["warnings"] = [str(d) for d in enforce_units(system, strict_units)]
+        meta["warnings"] += [str(d) for d in _coordinate_warnings(system)]
         derivation = derive_system(system, solve=solve)
         meta["notes"] = list(derivation.notes)
         outputs = {fmt: document(derivation, fmt) for fmt in formats}  # what derive prints
@@ -290,7 +291,13 @@ def _internal(job: Job, error: BaseException) -> str:
 #: Further checks ``lagrange check`` runs on a loaded system, after ``load_system`` (parse,
 #: schema, names, expressions) and the dimensional check. Each returns diagnostics (errors or
 #: warnings); a new check that ``lagrange derive`` also makes belongs in :func:`work` as well.
-SYSTEM_CHECKS: list[Callable[[Any], Iterable[Diagnostic]]] = []
+def _coordinate_warnings(system: Any) -> list[Diagnostic]:
+    from .degenerate import coordinate_warnings
+
+    return coordinate_warnings(system)
+
+
+SYSTEM_CHECKS: list[Callable[[Any], Iterable[Diagnostic]]] = [_coordinate_warnings]
 
 
 def check_file(path: str, strict_units: bool = False) -> tuple[Diagnostic, ...]:

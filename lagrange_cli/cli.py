@@ -233,6 +233,10 @@ def derive(
 
     for diagnostic in enforce_units(system, strict_units):
         click.echo(str(diagnostic), err=True)
+    from .degenerate import coordinate_warnings  # coordinates without inertia, named
+
+    for diagnostic in coordinate_warnings(system):
+        click.echo(str(diagnostic), err=True)
     derivation = derive_system(system, solve=solve)
     where = display_name(file)
     for note in derivation.notes:

@@ -185,10 +185,12 @@ def build_program(derivation: Derivation, language: str = "python", name: str = 
         outputs = [prepare(derivation.accelerations[q]) for q in s.q]
     elif derivation.solve_status == "singular":
         where = Location(system.source.name if system.source is not None else "<string>")
+        spans = [n.split("; ", 1)[1] for n in derivation.notes if "; its null space" in n]
         raise InputError(
             where,
             "the mass matrix is singular: the accelerations are not determined by the"
-            " equations, so there is no right-hand side to integrate",
+            " equations, so there is no right-hand side to integrate"
+            + (f" ({spans[0]})" if spans else ""),
         )
     else:
         mode = "solve"

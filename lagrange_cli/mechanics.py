@@ -295,10 +295,7 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
             solved = _cramer(ring, M, F, A, b, auto=solve == "auto")
         if solved is None:
             status = "singular"
-            notes.append(
-                "the mass matrix is singular: the accelerations are not determined by these"
-                " equations (a coordinate without inertia, or dependent coordinates)"
-            )
+            notes.append(_singular_note(M_expr, A_expr, s.q))
         elif isinstance(solved, str):
             status = "skipped"
             notes.append(solved)
@@ -329,6 +326,26 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         notes=tuple(notes),
         timings=tuple(timer.phases),
     )
+
+
+def _singular_note(M: sp.ImmutableMatrix, A: sp.ImmutableMatrix, q: tuple[sp.Symbol, ...]) -> str:
+    """Why the accelerations are not determined, naming the coordinates M's null space spans."""
+    from .degenerate import null_coordinates
+
+    matrix = sp.Matrix(M)
+    if A.rows:
+        matrix = sp.Matrix(sp.BlockMatrix([[M, -A.T], [A, sp.zeros(A.rows, A.rows)]]))
+    names = null_coordinates(matrix, q)
+    note = (
+        "the mass matrix is singular: the accelerations are not determined by these"
+        " equations (a coordinate without inertia, or dependent coordinates)"
+    )
+    if names:
+        what = "the coordinate" if len(names) == 1 else "the coordinates"
+        note += f"; its null space is spanned by {what} {', '.join(names)}"
+    elif names == [] and A.rows:
+        note += "; the constraints are not independent"
+    return note
 
 
 def add_into_copy(p: Poly, q: Poly, factor: int | Fraction = 1) -> Poly:

@@ -91,3 +91,52 @@ def test_a_rigid_body_angle_is_an_angle(tmp_path: Path) -> None:
     code, _, err = invoke("check", str(path), "--strict-units")
     assert code == 2
     assert "'s: {unit: m}'" in err and "'a: {unit: rad}'" in err
+
+
+# -- degenerate systems, named ----------------------------------------------------------------
+DEGENERATE = """\
+coordinates: [x, Y, Z]
+parameters: {m: 1, k: 2}
+particles:
+  p: {mass: m, position: [x]}
+potential: k*x**2/2 + k*Y**2/2
+"""
+NO_INERTIA = "{path}:1:18: warning: coordinate Y has no inertia: T does not depend on Y_dot"
+NOWHERE = (
+    "{path}:1:21: warning: coordinate Z appears nowhere: neither T, U nor a force depends on Z"
+    " or Z_dot (remove it)"
+)
+
+
+def test_check_and_derive_name_a_coordinate_without_inertia(tmp_path: Path) -> None:
+    path = tmp_path / "d.yaml"
+    path.write_text(DEGENERATE)
+    code, out, err = invoke("check", str(path))
+    assert code == 0 and out == ""
+    assert err.splitlines() == [NO_INERTIA.format(path=path), NOWHERE.format(path=path)]
+    code, out, err = invoke("derive", str(path), "--format", "json")
+    assert code == 0
+    lines = err.splitlines()
+    assert lines[:2] == [NO_INERTIA.format(path=path), NOWHERE.format(path=path)]
+    assert lines[2].endswith("; its null space is spanned by the coordinates Y, Z")
+
+
+def test_a_singular_mass_matrix_names_its_null_space(tmp_path: Path) -> None:
+    # x and y enter only as x + y: T depends on x_dot + y_dot alone, so (1, -1) is null
+    path = tmp_path / "s.yaml"
+    path.write_text(
+        "coordinates: [x, y, z]\nparameters: {m: 1}\n"
+        "particles: {p: {mass: m, position: [x + y, z]}}\n"
+    )
+    code, _, err = invoke("derive", str(path))
+    assert code == 0
+    assert err.splitlines()[-1].endswith("its null space is spanned by the coordinates x, y")
+    assert "has no inertia" not in err  # each has inertia; together they are dependent
+
+
+def test_every_example_system_has_inertia_in_every_coordinate() -> None:
+    from lagrange_cli.degenerate import coordinate_warnings
+    from lagrange_cli.model import load_system
+
+    for path in sorted((ROOT / "systems").glob("*.yaml")):
+        assert coordinate_warnings(load_system(path)) == [], path

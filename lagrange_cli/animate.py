@@ -31,6 +31,13 @@ if TYPE_CHECKING:
     from .model import Body, System
 
 
+#: What ``lagrange animate`` says of a system given by ``kinetic`` alone (no bodies).
+NOTHING_TO_DRAW = (
+    "nothing to draw: the system has no particles or rigid bodies (only 'kinetic'); the page"
+    " plots the coordinates against time instead"
+)
+
+
 def project(body: Body) -> tuple[sp.Expr, sp.Expr]:
     """The two coordinates a body is drawn at: (x, y), (x, z) or (x, 0)."""
     import sympy as sp
@@ -73,6 +80,83 @@ def links(system: System) -> list[dict[str, Any]]:
         else:
             kind = "none"
         out.append({"body": i, "pivot": pivot, "kind": kind})
+    return out
+
+
+def hinges(system: System, values: dict[str, float]) -> list[dict[str, Any] | None]:
+    """For each planar rigid body, the point of it that stays fixed or rides on another body.
+
+    A body at centre c(q) turned by φ(q) hangs from the point c + R(σφ) d of it, d constant in
+    the body, when that point is a fixed anchor a (c + R d = a), another body's point
+    (c_j + R(σφ_j) e) or a particle's position p_j; σ = ±1 is the sense of φ. Each case is
+    linear in the unknowns (d and a, e), so it is solved by least squares at random states and
+    accepted when the residual vanishes. Returns ``{"d": [dx, dy], "sense": σ, "on": j}``
+    (``on`` −1 for a fixed anchor) or None (a particle, a 3-D body, or no such point).
+    """
+    import numpy as np
+    import sympy as sp
+
+    s = system.state
+    bodies = system.bodies
+    planar = [b.angle is not None and b.rotation is None for b in bodies]
+    if not any(planar):
+        return [None] * len(bodies)
+    subs = {p.symbol: sp.Float(values[p.name]) for p in system.parameters if p.name in values}
+    points = [project(b) for b in bodies]
+    exprs: list[sp.Expr] = []
+    for b, point in zip(bodies, points, strict=True):
+        exprs += [point[0], point[1], b.angle if b.angle is not None else sp.S.Zero]
+    exprs = [sp.sympify(e).xreplace(subs) for e in exprs]
+    args = (s.time, *s.q)
+    if any(e.free_symbols - set(args) for e in exprs):
+        return [None] * len(bodies)
+    function = sp.lambdify(args, exprs, modules="numpy")
+    rng = np.random.default_rng(7)
+    samples = []
+    for _ in range(8):
+        state = rng.uniform(-math.pi, math.pi, len(args))
+        with np.errstate(all="ignore"):
+            samples.append(np.asarray(function(*state), dtype=float).reshape(len(bodies), 3))
+    if not all(np.all(np.isfinite(v)) for v in samples):
+        return [None] * len(bodies)
+
+    def rot(phi: float) -> Any:
+        return np.array([[math.cos(phi), -math.sin(phi)], [math.sin(phi), math.cos(phi)]])
+
+    def solve(i: int, j: int, sense: float) -> Any:
+        rows, rhs = [], []
+        for v in samples:
+            block = [rot(sense * v[i, 2])]
+            if j == -1:
+                block.append(-np.eye(2))  # unknown fixed anchor a
+                target = -v[i, :2]
+            elif planar[j]:
+                block.append(-rot(sense * v[j, 2]))  # unknown point e of body j
+                target = v[j, :2] - v[i, :2]
+            else:
+                target = v[j, :2] - v[i, :2]  # a particle's position
+            rows.append(np.hstack(block))
+            rhs.append(target)
+        matrix, vector = np.vstack(rows), np.concatenate(rhs)
+        x, *_ = np.linalg.lstsq(matrix, vector, rcond=None)
+        scale = max(float(np.max(np.abs(vector))), 1.0)
+        if np.max(np.abs(matrix @ x - vector)) > 1e-9 * scale:
+            return None
+        return x[:2]
+
+    out: list[dict[str, Any] | None] = []
+    for i in range(len(bodies)):
+        found = None
+        if planar[i]:
+            for j in (-1, *[k for k in range(i) if k != i], *range(i + 1, len(bodies))):
+                for sense in (1.0, -1.0):
+                    d = solve(i, j, sense)
+                    if d is not None and float(np.hypot(*d)) > 1e-9:
+                        found = {"d": [float(d[0]), float(d[1])], "sense": sense, "on": j}
+                        break
+                if found is not None:
+                    break
+        out.append(found)
     return out
 
 
@@ -156,6 +240,11 @@ def page(
     for i in frames:
         entries += list(rotations[system.bodies[i].name])  # row-major R, columns = body axes
     axes = emit_js_function(system, "bodyAxes", entries or [sp.S.Zero])
+    # a planar rigid body is drawn turned by its angle (0 for particles and 3-D bodies)
+    turns = [b.angle if b.angle is not None and b.rotation is None else sp.S.Zero
+             for b in system.bodies]  # fmt: skip
+    angles = emit_js_function(system, "bodyAngles", turns or [sp.S.Zero])
+    body_hinges = hinges(system, values)
     energy = emit_js_function(system, "energy", [derivation.kinetic + derivation.potential])
     quantities = conserved_of(derivation)
     conserved = emit_js_function(
@@ -193,16 +282,22 @@ def page(
             }
             for b in system.bodies
         ],
-        "links": links(system),
+        "links": [
+            {**link, "kind": "none"} if hinge is not None else link
+            for link, hinge in zip(links(system), body_hinges, strict=True)
+        ],
+        "hinges": body_hinges,
         "axes": frames,
         "oblique": [OBLIQUE[0][1], OBLIQUE[1][1]],
         "axisColors": list(AXIS_COLORS),
         "sliders": sliders,
         "conservesEnergy": any(c["totalEnergy"] for c in readouts),
+        "plotCoordinates": not system.bodies,  # nothing to draw: q(t) instead
+        "coordinates": [q.name for q in system.state.q],
         "conserved": readouts,
         "mode": program.mode,
     }
-    script = "\n".join([rhs, positions, axes, energy, conserved])
+    script = "\n".join([rhs, positions, axes, angles, energy, conserved])
     text = _TEMPLATE.replace("@@TITLE@@", html.escape(system.title or system.name))
     text = text.replace("/*@@CONFIG@@*/", _script_json(config))
     # User text reaches the script only in comments; keep it from ending or re-opening a script.
@@ -395,8 +490,47 @@ const CONFIG = /*@@CONFIG@@*/;
 
   const COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b"];
 
+  // Nothing to draw (only 'kinetic'): each coordinate against time, the last WINDOW seconds.
+  const WINDOW = 10;
+  let history = [];
+  function drawPlot() {
+    history.push([t, y.slice(0, n)]);
+    while (history.length > 2 && history[0][0] < t - WINDOW) history.shift();
+    let lo = Infinity, hi = -Infinity;
+    for (const [, q] of history) for (const v of q) {
+      if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+    }
+    if (!(hi > lo)) { lo -= 1; hi += 1; }
+    const pad = 40, w = canvas.width - 2 * pad, h = canvas.height - 2 * pad;
+    const t0 = Math.max(0, t - WINDOW);
+    const px = (tt) => pad + w * (tt - t0) / WINDOW;
+    const py = (v) => pad + h * (1 - (v - lo) / (hi - lo));
+    ctx.strokeStyle = "#999"; ctx.lineWidth = 1;
+    ctx.strokeRect(pad, pad, w, h);
+    ctx.fillStyle = "#444"; ctx.font = "12px system-ui, sans-serif";
+    ctx.fillText(hi.toPrecision(3), 4, pad + 4);
+    ctx.fillText(lo.toPrecision(3), 4, pad + h);
+    const span = "t = " + t0.toFixed(1) + " … " + (t0 + WINDOW).toFixed(1) + " s";
+    ctx.fillText(span, pad, pad + h + 24);
+    CONFIG.coordinates.forEach((name, i) => {
+      ctx.strokeStyle = COLORS[i % COLORS.length]; ctx.lineWidth = 2;
+      ctx.beginPath();
+      history.forEach(([tt, q], k) => {
+        if (k === 0) ctx.moveTo(px(tt), py(q[i])); else ctx.lineTo(px(tt), py(q[i]));
+      });
+      ctx.stroke();
+      ctx.fillStyle = COLORS[i % COLORS.length];
+      ctx.fillText(name, pad + w - 80, pad + 16 + 16 * i);
+    });
+  }
+
   function draw() {
     ctx.clearRect(0, 0, canvas.width, canvas.height);
+    if (CONFIG.plotCoordinates) {
+      drawPlot();
+      readout();
+      return;
+    }
     const ps = points(t, y);
     // trails
     ps.forEach((p, i) => {
@@ -435,14 +569,51 @@ const CONFIG = /*@@CONFIG@@*/;
     // bodies
     const maxMass = Math.max(...CONFIG.bodies.map((b) => b.mass), 1e-12);
     drawAxes(ps);
+    const turns = bodyAngles(t, y, params);
     ps.forEach((p, i) => {
       const r = 6 + 8 * Math.cbrt(CONFIG.bodies[i].mass / maxMass);
       ctx.fillStyle = COLORS[i % COLORS.length];
       ctx.beginPath();
-      if (CONFIG.bodies[i].rigid) ctx.rect(toX(p.x) - r, toY(p.y) - r / 2, 2 * r, r);
-      else ctx.arc(toX(p.x), toY(p.y), r, 0, 2 * Math.PI);
+      const hinge = CONFIG.hinges[i];
+      if (CONFIG.bodies[i].rigid && hinge) {
+        // a bar from the point it hangs from, through its centre, as far again
+        const phi = hinge.sense * turns[i], c = Math.cos(phi), s = Math.sin(phi);
+        const dx = c * hinge.d[0] - s * hinge.d[1], dy = s * hinge.d[0] + c * hinge.d[1];
+        ctx.strokeStyle = COLORS[i % COLORS.length];
+        ctx.lineWidth = 8;
+        ctx.lineCap = "round";
+        ctx.beginPath();
+        ctx.moveTo(toX(p.x + dx), toY(p.y + dy));
+        ctx.lineTo(toX(p.x - dx), toY(p.y - dy));
+        ctx.stroke();
+        ctx.lineCap = "butt";
+        if (hinge.on < 0) {
+          ctx.fillStyle = "#444";
+          ctx.fillRect(toX(p.x + dx) - 4, toY(p.y + dy) - 4, 8, 8);
+        }
+        return;
+      }
+      if (CONFIG.bodies[i].rigid) {
+        // a disc with a spoke, turned by its angle
+        const phi = turns[i];
+        ctx.arc(toX(p.x), toY(p.y), r, 0, 2 * Math.PI);
+        ctx.fill();
+        ctx.strokeStyle = "#fff";
+        ctx.lineWidth = 2;
+        ctx.beginPath();
+        ctx.moveTo(toX(p.x), toY(p.y));
+        ctx.lineTo(toX(p.x) + r * Math.cos(phi), toY(p.y) - r * Math.sin(phi));
+        ctx.stroke();
+        return;
+      } else {
+        ctx.arc(toX(p.x), toY(p.y), r, 0, 2 * Math.PI);
+      }
       ctx.fill();
     });
+    readout();
+  }
+
+  function readout() {
     // the conserved quantities, each with its drift from t = 0; T + U only where it is h
     const now = conserved(t, y, params);
     const lines = ["t = " + t.toFixed(3) + " s"];
@@ -474,6 +645,7 @@ const CONFIG = /*@@CONFIG@@*/;
   function reset() {
     y = y0.slice();
     t = 0;
+    history = [];
     start = conserved(0, y, params);
     failed = "";
     trails = CONFIG.bodies.map(() => []);

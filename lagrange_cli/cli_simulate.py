@@ -194,7 +194,9 @@ def animate(
     The page integrates the generated JavaScript right-hand side with RK4 and draws every
     body, its rod or spring and a trail; sliders change parameters and initial values.
     """
-    from .animate import page
+    from .animate import NOTHING_TO_DRAW, page
 
     derivation = _derive(file, solve)
+    if not derivation.system.bodies:
+        warn("<stdin>" if file == "-" else file, NOTHING_TO_DRAW)
     emit(page(derivation, assignments, initial), output)

@@ -23,6 +23,7 @@ from click.testing import CliRunner
 
 from lagrange_cli.animate import links
 from lagrange_cli.cli import main
+from lagrange_cli.mechanics import derive
 from lagrange_cli.model import load_system, parse_system
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -156,6 +157,62 @@ def test_readout_shows_the_conserved_quantities(browser: Browser, tmp_path: Path
     text = browser.evaluate("document.getElementById('readout').textContent")
     assert "h (≠ T + U) = " in text and "E = T + U" not in text
     assert browser.errors() == []
+
+
+KINETIC_ONLY = """\
+coordinates: [x, y]
+parameters: {k: 1}
+kinetic: x_dot**2/2 + y_dot**2
+potential: k*x**2/2 + k*y**2
+initial: {x: 1, y: 0.5}
+"""
+
+
+def test_nothing_to_draw_says_so_and_plots_the_coordinates(
+    browser: Browser, tmp_path: Path
+) -> None:
+    from PIL import Image
+
+    source = tmp_path / "kinetic.yaml"
+    source.write_text(KINETIC_ONLY)
+    target = tmp_path / "kinetic.html"
+    code, out, err = invoke("animate", str(source), "-o", str(target))
+    assert code == 0 and out == ""
+    assert err == (
+        f"{source}: warning: nothing to draw: the system has no particles or rigid bodies (only"
+        " 'kinetic'); the page plots the coordinates against time instead\n"
+    )
+    browser.events.clear()
+    browser.open(target)
+    browser.evaluate(
+        "window.lagrangePause(); window.lagrangeReset(); window.lagrangeStep(1e-2, 300); 0"
+    )
+    image = np.asarray(Image.open(io.BytesIO(browser.screenshot())).convert("RGB")).astype(int)
+    canvas = image[20:530, 20:650]
+    # the two curves: the first two colours of the palette, blue x and red y
+    blue = (np.abs(canvas - [31, 119, 180]).sum(axis=-1) < 60).sum()
+    red = (np.abs(canvas - [214, 39, 40]).sum(axis=-1) < 60).sum()
+    assert blue > 300 and red > 300
+    assert browser.errors() == []
+
+
+def test_planar_rigid_bodies_hang_from_their_hinges() -> None:
+    from lagrange_cli.animate import hinges
+
+    # two uniform rods: the first hinged at the origin at half its length a1 = 1 from its centre,
+    # the second at a2/2 = 0.35 from its centre, on the first rod
+    d = derive(load_system(SYSTEMS / "double_rod_pendulum.yaml"))
+    first, second = hinges(d.system, d.system.parameter_values())
+    assert first is not None and second is not None
+    assert (first["on"], second["on"]) == (-1, 0)
+    np.testing.assert_allclose(first["d"], [0, 0.5], atol=1e-12)
+    np.testing.assert_allclose(second["d"], [0, 0.35], atol=1e-12)
+    # the pole of a cart-pole rides on the cart (a particle); a pulley turns about its centre
+    d = derive(load_system(SYSTEMS / "cart_pole.yaml"))
+    cart, pole = hinges(d.system, d.system.parameter_values())
+    assert cart is None and pole is not None and pole["on"] == 0
+    d = derive(load_system(SYSTEMS / "atwood_massive_pulley.yaml"))
+    assert hinges(d.system, d.system.parameter_values()) == [None, None, None]
 
 
 def test_screenshot_shows_a_drawing(browser: Browser, tmp_path: Path) -> None:

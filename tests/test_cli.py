@@ -178,7 +178,12 @@ def test_singular_mass_matrix_warns_and_exits_0() -> None:
     assert code == 0
     assert json.loads(out)["accelerations"] is None
     assert json.loads(out)["solve_status"] == "singular"
-    assert err.startswith("<stdin>: warning: the mass matrix is singular")
+    assert err.splitlines() == [
+        "<stdin>:1:18: warning: coordinate y has no inertia: T does not depend on y_dot",
+        "<stdin>: warning: the mass matrix is singular: the accelerations are not determined by"
+        " these equations (a coordinate without inertia, or dependent coordinates); its null"
+        " space is spanned by the coordinate y",
+    ]
 
 
 def test_solve_never_gives_the_mass_matrix_form() -> None:

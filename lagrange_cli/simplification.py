@@ -190,7 +190,7 @@ def equation(
     every term — as MATLAB divides ``m*l**2*theta_ddot + 2*m*l*l_dot*theta_dot + m*g*l*sin(theta)``
     by ``m*l``. Never a velocity, an acceleration, a multiplier or the time (``m*x_ddot`` stays
     ``x_ddot``). Where such a factor vanishes the equation is singular anyway (its row of M is
-    zero). The sign makes the first acceleration with a coefficient positive; terms are
+    zero); a coordinate is not divided out of an equation without accelerations. The sign makes the first acceleration with a coefficient positive; terms are
     collected on accelerations.
     """
     if not residual:
@@ -199,7 +199,11 @@ def equation(
     if large and budget is not None:
         budget.layout += 1
     terms = ring.terms(residual) if large else ring.choose(ring.terms(residual))
-    divisible = set(coordinates)
+    ids = {ring.index[a]: a for a in accelerations if a in ring.index}
+    # a coordinate factor may go only where the equation has an acceleration: k*Y = 0 for a
+    # coordinate Y without inertia says Y = 0, and divided by Y it would say 1 = 0
+    dynamic = any(i in ids for _, mono, _ in terms for i, _ in mono)
+    divisible = set(coordinates) if dynamic else set()
     rational, common = _term_content(terms)
     kept = tuple(
         (i, e)
@@ -208,7 +212,6 @@ def equation(
     )
     inverse = tuple((i, -e) for i, e in kept)
     terms = [(_div(c, rational), _mono_mul(m, inverse), t) for c, m, t in terms]
-    ids = {ring.index[a]: a for a in accelerations if a in ring.index}
     parts: dict[sp.Symbol, list[Term]] = {}
     rest: list[Term] = []
     for c, mono, trig in terms:

@@ -140,3 +140,14 @@ def test_every_example_system_has_inertia_in_every_coordinate() -> None:
 
     for path in sorted((ROOT / "systems").glob("*.yaml")):
         assert coordinate_warnings(load_system(path)) == [], path
+
+
+def test_the_equation_of_a_coordinate_without_inertia_stays_true() -> None:
+    # k*Y = 0 says Y = 0; divided by the coordinate Y it would claim 1 = 0
+    from lagrange_cli.mechanics import derive
+    from lagrange_cli.model import parse_system
+
+    d = derive(parse_system(DEGENERATE, "d.yaml"))
+    x, Y, Z = d.state.q
+    assert d.equations[1] == Y
+    assert d.equations[2] == 0

@@ -190,8 +190,9 @@ def equation(
     every term — as MATLAB divides ``m*l**2*theta_ddot + 2*m*l*l_dot*theta_dot + m*g*l*sin(theta)``
     by ``m*l``. Never a velocity, an acceleration, a multiplier or the time (``m*x_ddot`` stays
     ``x_ddot``). Where such a factor vanishes the equation is singular anyway (its row of M is
-    zero); a coordinate is not divided out of an equation without accelerations. The sign makes the first acceleration with a coefficient positive; terms are
-    collected on accelerations.
+    zero); a coordinate is not divided out of an equation without accelerations. The sign
+    makes the first acceleration with a coefficient positive; terms are collected on
+    accelerations.
     """
     if not residual:
         return sp.S.Zero

@@ -148,6 +148,6 @@ def test_the_equation_of_a_coordinate_without_inertia_stays_true() -> None:
     from lagrange_cli.model import parse_system
 
     d = derive(parse_system(DEGENERATE, "d.yaml"))
-    x, Y, Z = d.state.q
+    _, Y, _ = d.state.q
     assert d.equations[1] == Y
     assert d.equations[2] == 0

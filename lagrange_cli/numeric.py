@@ -173,6 +173,8 @@ class Model:
     #: values along a trajectory, an array (len(conserved_names), N)
     conserved_names: tuple[str, ...] = ()
     conserved: Callable[[Any, Any], Any] | None = None
+    #: where h is conserved: whether h = T + U (None: not decided, large expressions)
+    h_is_total_energy: bool | None = None
 
     @property
     def n(self) -> int:
@@ -225,6 +227,9 @@ def build_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
         source=source,
         conserved_names=tuple(c.name for c in quantities),
         conserved=conserved_fn,
+        h_is_total_energy=next(
+            (c.equals_total_energy for c in quantities if c.kind == "energy"), None
+        ),
     )
 
 

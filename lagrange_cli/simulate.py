@@ -76,6 +76,8 @@ class Result:
         ]
         if self.energy_drift is not None:
             parts.append(f"relative energy drift {self.energy_drift:.2e}")
+        elif "h" in self.conserved and self.model.h_is_total_energy is None:
+            parts.append("whether T + U is conserved was not decided (is h = T + U?)")
         elif "h" in self.conserved:
             parts.append("T + U not conserved (h ≠ T + U)")
         else:

@@ -288,15 +288,16 @@ def _internal(job: Job, error: BaseException) -> str:
     )
 
 
-#: Further checks ``lagrange check`` runs on a loaded system, after ``load_system`` (parse,
-#: schema, names, expressions) and the dimensional check. Each returns diagnostics (errors or
-#: warnings); a new check that ``lagrange derive`` also makes belongs in :func:`work` as well.
 def _coordinate_warnings(system: Any) -> list[Diagnostic]:
+    """Coordinates without inertia, or appearing nowhere (:mod:`.degenerate`)."""
     from .degenerate import coordinate_warnings
 
     return coordinate_warnings(system)
 
 
+#: Further checks ``lagrange check`` runs on a loaded system, after ``load_system`` (parse,
+#: schema, names, expressions) and the dimensional check. Each returns diagnostics (errors or
+#: warnings); a new check that ``lagrange derive`` also makes belongs in :func:`work` as well.
 SYSTEM_CHECKS: list[Callable[[Any], Iterable[Diagnostic]]] = [_coordinate_warnings]
 
 

@@ -61,22 +61,19 @@ def test_atwood_machine_with_a_pulley_of_inertia_I() -> None:
     np.testing.assert_allclose(result.y[:, 0], want, rtol=0, atol=1e-9)
 
 
-def test_charged_particle_feels_the_lorentz_force_and_circles_at_q_b_over_m() -> None:
+def test_charged_particle_feels_the_lorentz_force_and_drifts_on_a_cycloid() -> None:
     d = load("charged_particle_magnetic")
     n = symbols(d)
     m, Q, B, E = n["m"], n["Q"], n["B"], n["E"]
     assert d.accelerations is not None
-    x, y, z = d.state.q
+    x, y = d.state.q
     assert sp.simplify(d.accelerations[x] - Q * B * n["y_dot"] / m) == 0
-    assert sp.simplify(d.accelerations[y] + Q * B * n["x_dot"] / m) == 0
-    assert sp.simplify(d.accelerations[z] - Q * E / m) == 0
+    assert sp.simplify(d.accelerations[y] - (Q * E - Q * B * n["x_dot"]) / m) == 0
     result = run(d, 5.0)
-    w = 0.5 * 4.0 / 1.0  # cyclotron frequency Q B / m
+    w, drift = 0.5 * 4.0 / 1.0, 2.0 / 4.0  # cyclotron frequency Q B / m, drift velocity E / B
     t = result.t
-    # from x = 1, y = 0, ẋ = 0, ẏ = 1: the velocity turns clockwise at w
-    np.testing.assert_allclose(result.y[:, 0], 1 + (1 - np.cos(w * t)) / w, atol=1e-8)
-    np.testing.assert_allclose(result.y[:, 1], np.sin(w * t) / w, atol=1e-8)
-    np.testing.assert_allclose(result.y[:, 2], 0.5 * 0.5 * 0.2 / 1.0 * t**2, atol=1e-8)
+    np.testing.assert_allclose(result.y[:, 0], drift * (t - np.sin(w * t) / w), atol=1e-8)
+    np.testing.assert_allclose(result.y[:, 1], drift / w * (1 - np.cos(w * t)), atol=1e-8)
 
 
 def test_bead_on_rotating_parabola_equation_and_small_oscillations() -> None:
@@ -103,8 +100,7 @@ def test_velocity_dependent_potential_conserves_h_not_t_plus_u() -> None:
     d = load("charged_particle_magnetic")
     h = energy_of(d)
     n = symbols(d)
-    by_hand = n["m"] * (n["x_dot"] ** 2 + n["y_dot"] ** 2 + n["z_dot"] ** 2) / 2
-    by_hand -= n["Q"] * n["E"] * n["z"]
+    by_hand = n["m"] * (n["x_dot"] ** 2 + n["y_dot"] ** 2) / 2 - n["Q"] * n["E"] * n["y"]
     assert h.equals_total_energy is False  # type: ignore[attr-defined]
     assert sp.simplify(h.expression - by_hand) == 0  # type: ignore[attr-defined]
 
@@ -197,7 +193,7 @@ def test_energy_drift_is_not_claimed_for_a_charge_in_a_magnetic_field(tmp_path: 
     assert data["energy_drift"] is None
     assert data["conserved_drift"]["h"] < 1e-8
     energy = np.array(data["values"]["energy"])
-    assert np.ptp(energy) / abs(energy).max() > 0.1  # T + U drifts, as the claim says
+    assert np.ptp(energy) > 0.1  # T + U drifts, as the claim says (h stays 0)
 
 
 def test_animation_page_claims_only_what_is_conserved() -> None:

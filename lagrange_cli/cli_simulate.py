@@ -54,7 +54,12 @@ def _derive(file: str, solve: str) -> Derivation:
     from .mechanics import derive
     from .model import load_system
 
-    derivation = derive(load_system(file), solve=solve)
+    from .degenerate import coordinate_warnings
+
+    system = load_system(file)
+    for diagnostic in coordinate_warnings(system):  # coordinates without inertia, named
+        click.echo(str(diagnostic), err=True)
+    derivation = derive(system, solve=solve)
     where = "<stdin>" if file == "-" else file
     for note in derivation.notes:
         if derivation.solve_status == "skipped":

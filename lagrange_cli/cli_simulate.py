@@ -51,10 +51,9 @@ _FILE = click.argument("file", type=click.Path(dir_okay=False, allow_dash=True))
 
 
 def _derive(file: str, solve: str) -> Derivation:
+    from .degenerate import coordinate_warnings
     from .mechanics import derive
     from .model import load_system
-
-    from .degenerate import coordinate_warnings
 
     system = load_system(file)
     for diagnostic in coordinate_warnings(system):  # coordinates without inertia, named

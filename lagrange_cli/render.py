@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import sympy as sp
+from sympy.printing.latex import LatexPrinter
 from sympy.printing.str import StrPrinter
 
 from .mechanics import Derivation
@@ -152,7 +153,17 @@ def text_expr(expr: sp.Expr) -> str:
 def latex_expr(expr: sp.Expr) -> str:
     """LaTeX with dots for time derivatives and our subscripts."""
     names = {s: latex_name(s.name) for s in sp.sympify(expr).free_symbols}
+    if any(s.name == "e" for s in names):  # a user's e beside Euler's number: an upright e
+        euler = sp.Symbol("ℯ", positive=True)  # E prints itself (Exp1._latex): stand in for it
+        names[euler] = "\\mathrm{e}"
+        settings = {"symbol_names": names, "mul_symbol": None}
+        return str(_UprightE(settings).doprint(sp.sympify(expr).xreplace({sp.E: euler})))
     return str(sp.latex(expr, symbol_names=names, mul_symbol=None))
+
+
+class _UprightE(LatexPrinter):  # type: ignore[misc]
+    def _print_ExpBase(self, expr: sp.Expr, exp: Any = None) -> str:
+        return str(self._do_exponent(f"\\mathrm{{e}}^{{{self._print(expr.args[0])}}}", exp))
 
 
 class _JsonPrinter(StrPrinter):  # type: ignore[misc]

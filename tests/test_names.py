@@ -212,3 +212,14 @@ def test_cli_derives_a_file_with_every_such_name(tmp_path: Path) -> None:
     assert json.loads(result.stdout)["coordinates"] == ["I", "lambda"]
     checked = CliRunner().invoke(main, ["check", str(path)])
     assert checked.exit_code == 0, checked.output
+
+
+def test_euler_number_is_never_printed_as_a_user_name() -> None:
+    from lagrange_cli.render import latex_expr, text_expr
+
+    e, E = sp.Symbol("e", positive=True), sp.Symbol("E", positive=True)
+    expr = e * sp.E + E * sp.exp(e)
+    assert latex_expr(expr) == "E \\mathrm{e}^{e} + e \\mathrm{e}"
+    assert "ℯ" in text_expr(e * sp.E)
+    assert json_expr(e * sp.E) in ("exp(1)*e", "e*exp(1)")
+    assert latex_expr(sp.E * E) == "e E"  # no user e: SymPy's own e is unambiguous

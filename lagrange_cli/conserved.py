@@ -6,6 +6,9 @@
 - The *energy function* h = Σ q̇_i ∂L/∂q̇_i − L obeys dh/dt = −∂L/∂t + Σ q̇_i (Q_i − ∂R/∂q̇_i)
   + Σ_j λ_j ∂f_j/∂t (Goldstein §2.7), so it is conserved when L has no explicit time
   dependence, nothing dissipates or drives the system and the constraints are fixed in time.
+  A velocity constraint a·q̇ + b = 0 adds the power λ a·q̇ = −λ b: none when b = 0 and a has no
+  explicit time (ideal constraints; Neimark & Fufaev ch. III). Its force λ a_q also acts on a
+  cyclic q whose velocity it involves, so p_q is then not conserved (the Chaplygin sled's x).
   h = T + U exactly when T is a homogeneous quadratic form in the velocities and U does not
   depend on them — not, for example, on a hoop spinning at a fixed rate, where h = T₂ − T₀ + U.
 
@@ -81,6 +84,11 @@ def conserved_quantities(d: Derivation) -> Report:
             blockers.append("it is damped")
         if any(q in f.free_symbols for f in system.constraints):
             blockers.append("a constraint involves it")
+        if any(v in g.free_symbols for g in system.velocity_constraints):
+            # the force λ_k a_k of a velocity constraint has a component along q: ṗ_q = λ_k a_kq
+            blockers.append(
+                f"a velocity constraint involves its velocity (its force acts along {q.name})"
+            )
         if blockers:
             remarks.append(
                 f"p_{q.name} is not conserved: {q.name} is cyclic, but {' and '.join(blockers)}"
@@ -120,9 +128,23 @@ def _energy(d: Derivation) -> tuple[Conserved | None, str]:
         reasons.append("a generalized force acts on " + ", ".join(forced))
     if any(s.time in f.free_symbols for f in system.constraints):
         reasons.append("a constraint moves with time")
+    # a velocity constraint a·q̇ + b = 0 does work λ·a·q̇ = −λ·b: none when b = 0 (and a = a(q))
+    rest = {v: sp.S.Zero for v in s.qd}
+    if any(s.time in g.free_symbols for g in system.velocity_constraints):
+        reasons.append("a velocity constraint depends on time")
+    elif any(_is_zero(g.xreplace(rest)) is not True for g in system.velocity_constraints):
+        reasons.append(
+            "a velocity constraint a·q̇ + b = 0 has a part b without velocities, so its force"
+            " does work (−λ·b)"
+        )
     if reasons:
         return None, "; ".join(reasons)
     cause = "L does not depend on time, and no dissipation, force or moving constraint acts"
+    if system.velocity_constraints:
+        cause += (
+            "; the velocity constraints a(q)·q̇ = 0 are ideal (no time, no part without"
+            " velocities), so their forces do no work"
+        )
     total = _is_total_energy(d)
     if total is True:
         expression = d.kinetic + d.potential

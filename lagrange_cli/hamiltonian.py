@@ -274,6 +274,14 @@ def section(h: Hamiltonian, fmt: str) -> Any:
             + (" plus the non-conservative terms" if _nonconservative(d) else "")
             + (" (λ: the constraint multipliers)" if d.multipliers else "")
         )
+        held = _velocity_constraints(h)
+        for g in held:
+            rows.append((show(g, style), "0"))
+        if held:
+            notes.append(
+                "The velocity constraints hold with q̇ = ∂H/∂p (the rows = 0 above); they"
+                " determine their multipliers, which enter ṗ as λ·a"
+            )
     else:
         notes.append(f"No Hamiltonian: {h.note}.")
     if style == "latex":
@@ -294,9 +302,20 @@ def section(h: Hamiltonian, fmt: str) -> Any:
             }
         )
         json["hamilton_equations"] = equations
+    if d.velocity_constraints:
+        json["hamilton_velocity_constraints"] = [json_expr(g) for g in _velocity_constraints(h)]
     if h.note:
         json["hamiltonian_note"] = h.note
     return Section("Hamiltonian", rows=tuple(rows), text_notes=tuple(notes), json=json)
+
+
+def _velocity_constraints(h: Hamiltonian) -> list[sp.Expr]:
+    """The velocity constraints a·q̇ + b with q̇ = q̇(q, p, t) (empty without a Hamiltonian)."""
+    d = h.derivation
+    if h.velocities is None or not d.velocity_constraints:
+        return []
+    at = dict(zip(d.state.qd, h.velocities, strict=True))
+    return [_tidy_rational(g.xreplace(at)) for g in d.velocity_constraints]
 
 
 def _nonconservative(d: Derivation) -> bool:

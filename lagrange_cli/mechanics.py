@@ -16,7 +16,12 @@ M and forcing F of  M(q, t) q̈ = F(q, q̇, t) + Aᵀλ  directly, never calling
   the rotational energy of 3-D bodies) goes through the general rule with p = ∂L/∂q̇:
   M += ∂p/∂q̇,  F += ∂L/∂q − (∂p/∂q) q̇ − ∂p/∂t;
 - F −= ∂R/∂q̇ and F += Q;
-- constraints: A = ∂f/∂q, and f̈ = A q̈ + b = 0 gives the rows that eliminate λ.
+- constraints: A = ∂f/∂q, and f̈ = A q̈ + b = 0 gives the rows that eliminate λ;
+- velocity constraints g_k = a_k(q, t)·q̇ + b_k(q, t) = 0 (Lagrange–d'Alembert: their forces do
+  no virtual work, Neimark & Fufaev ch. III; Bloch §1.3) add the rows a_k = ∂g_k/∂q̇ to A, with
+  multipliers λ_{m+k} after the m holonomic ones, and ġ_k = a_k q̈ + b_k' = 0 with
+  b_k' = ∂g_k/∂t + (∂g_k/∂q) q̇ gives their rows of the elimination. Integrable ones (the
+  Frobenius condition ω∧dω = 0 of ω = a·dq + b dt) are accepted and noted.
 
 All of this algebra runs in the trigonometric-polynomial ring of :mod:`lagrange_cli.trigpoly`
 (exact, canonical, products of sines and cosines as sums), not on SymPy trees: SymPy only reads
@@ -74,6 +79,9 @@ class Derivation:
     multipliers: tuple[sp.Symbol, ...] = ()
     constraint_jacobian: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix())
     constraint_bias: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix())
+    #: the velocity constraints a·q̇ + b (= 0) as derived; their rows of ``constraint_jacobian``
+    #: and ``constraint_bias`` follow the holonomic ones
+    velocity_constraints: tuple[sp.Expr, ...] = ()
     accelerations: dict[sp.Symbol, sp.Expr] | None = None
     solve_status: str = "solved"  # "solved", "singular", "skipped" or "not requested"
     notes: tuple[str, ...] = ()
@@ -116,7 +124,8 @@ def _components(system: System) -> list[tuple[sp.Expr, sp.Expr]]:
 def make_ring(system: System) -> Ring:
     """The polynomial ring of ``system``: its state symbols are the variables."""
     s = system.state
-    lambdas = [multiplier(j + 1) for j in range(len(system.constraints))]
+    count = len(system.constraints) + len(system.velocity_constraints)
+    lambdas = [multiplier(j + 1) for j in range(count)]
     return Ring(state=[s.time, *s.q, *s.qd, *s.qdd, *lambdas], angles=s.q)
 
 
@@ -253,7 +262,8 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         M, F, Tp = _form(ring, system)
         Up = ring.poly(system.potential)
         Lp = add_into_copy(Tp, Up, -1)
-        lambdas = tuple(multiplier(j + 1) for j in range(len(system.constraints)))
+        count = len(system.constraints) + len(system.velocity_constraints)
+        lambdas = tuple(multiplier(j + 1) for j in range(count))
         A: list[list[Poly]] = []
         b: list[Poly] = []
         for f in system.constraints:
@@ -264,6 +274,16 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
                 add_into(rate, ring.mul(a, ring.symbol(qd)))
             A.append(row)
             b.append(_at_rest(ring, s, rate))
+        for number, g in enumerate(system.velocity_constraints, 1):
+            gp = ring.poly(g)
+            row = [ring.diff(gp, qd) for qd in s.qd]
+            A.append(row)
+            b.append(_at_rest(ring, s, gp))  # dg/dt at q̈ = 0 (ȧ·q̇ + ḃ)
+            if _integrable(ring, s, row, ring.poly(g.xreplace({v: 0 for v in s.qd}))):
+                notes.append(
+                    f"velocity constraint {number} is integrable (a holonomic constraint in"
+                    " disguise): it could be written as a constraint on the coordinates"
+                )
 
     with timer("tidy"):
         M_expr = sp.ImmutableMatrix(n, n, [show(M[i][k]) for i in range(n) for k in range(n)])
@@ -271,6 +291,9 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         A_expr = sp.ImmutableMatrix(len(A), n, [show(a) for row in A for a in row])
         b_expr = sp.ImmutableMatrix(len(b), 1, [show(x) for x in b])
         kinetic, potential, lagrangian = show(Tp), show(Up), show(Lp)
+        velocity_constraints = tuple(
+            show(ring.poly(g)) if simplify else g for g in system.velocity_constraints
+        )
 
     with timer("equations"):
         equations = []
@@ -324,11 +347,42 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         multipliers=lambdas,
         constraint_jacobian=A_expr,
         constraint_bias=b_expr,
+        velocity_constraints=velocity_constraints,
         accelerations=accelerations,
         solve_status=status,
         notes=tuple(notes),
         timings=tuple(timer.phases),
     )
+
+
+def _integrable(ring: Ring, s: State, a: list[Poly], b: Poly) -> bool:
+    """Whether ω = a·dq + b dt satisfies Frobenius' ω∧dω = 0 on (q, t): then the velocity
+    constraint a·q̇ + b = 0 is h(q, t) = const for some h (locally), i.e. holonomic.
+
+    Each component of ω∧dω is a_i (∂_j a_k − ∂_k a_j) + a_j (∂_k a_i − ∂_i a_k)
+    + a_k (∂_i a_j − ∂_j a_i) over i < j < k; exact zero tests in the ring.
+    """
+    coefficients = [*a, b]
+    variables = [*s.q, s.time]
+    size = len(variables)
+    if size < 3:
+        return True  # every 1-form in two variables has an integrating factor
+
+    def curl(i: int, j: int) -> Poly:
+        return add_into_copy(
+            ring.diff(coefficients[j], variables[i]), ring.diff(coefficients[i], variables[j]), -1
+        )
+
+    for i in range(size):
+        for j in range(i + 1, size):
+            for k in range(j + 1, size):
+                total: Poly = {}
+                add_into(total, ring.mul(coefficients[i], curl(j, k)))
+                add_into(total, ring.mul(coefficients[j], curl(k, i)))
+                add_into(total, ring.mul(coefficients[k], curl(i, j)))
+                if total:
+                    return False
+    return True
 
 
 def add_into_copy(p: Poly, q: Poly, factor: int | Fraction = 1) -> Poly:

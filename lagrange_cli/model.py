@@ -65,6 +65,9 @@ class System:
     dissipation: sp.Expr = sp.S.Zero
     forces: tuple[sp.Expr, ...] = ()
     constraints: tuple[sp.Expr, ...] = ()
+    #: a(q, t)·q̇ + b(q, t), each meaning = 0 (linear in the velocities; multipliers after
+    #: those of ``constraints``)
+    velocity_constraints: tuple[sp.Expr, ...] = ()
     initial: tuple[tuple[str, float], ...] = ()
     title: str = ""
     description: str = ""
@@ -252,6 +255,11 @@ class _Builder:
                 )
                 continue
             constraints.append(expr)
+        velocity_constraints = []
+        for c in spec.velocity_constraints:
+            expr = self.expr(c, "velocity constraint", velocities=True)
+            if expr is not None and self._linear_in_velocities(expr, c):
+                velocity_constraints.append(expr)
         if not (particles or bodies) and kinetic == 0 and not self.errors.diagnostics:
             self.errors.error(
                 self.source.location(spec.root),
@@ -274,6 +282,7 @@ class _Builder:
             dissipation=dissipation,
             forces=tuple(forces),
             constraints=tuple(constraints),
+            velocity_constraints=tuple(velocity_constraints),
             initial=initial,
             title=spec.title,
             description=spec.description,
@@ -364,6 +373,29 @@ class _Builder:
             self.errors.error(self.loc(text), f"{what} cannot depend on velocities ({names})")
             return None
         return expr
+
+    def _linear_in_velocities(self, expr: sp.Expr, text: Text) -> bool:
+        """Whether ``expr`` is a(q, t)·q̇ + b(q, t) with some a ≠ 0; report it where it is not."""
+        velocities = set(self.state.qd)
+        used = expr.free_symbols & velocities
+        if not used:
+            self.errors.error(
+                self.loc(text),
+                "velocity constraint does not involve any velocity: a constraint f(q, t) = 0"
+                " on the coordinates alone belongs under 'constraints'",
+            )
+            return False
+        for v in sorted(used, key=str):
+            slope = sp.diff(expr, v)
+            if slope.free_symbols & velocities:
+                others = ", ".join(sorted(s.name for s in slope.free_symbols & velocities))
+                self.errors.error(
+                    self.loc(text),
+                    f"velocity constraint is not linear in the velocities (its coefficient of"
+                    f" {v.name} depends on {others}): write it as a(q, t)·q̇ + b(q, t)",
+                )
+                return False
+        return True
 
     def constant(self, expr: sp.Expr | None, text: Text, what: str) -> sp.Expr | None:
         """``expr`` if it is constant in time (no coordinates, velocities or time), else None."""

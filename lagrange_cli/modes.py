@@ -199,6 +199,14 @@ def analyse(
     """Equilibria of ``d``, and the linearization and normal modes about ``about`` (an
     equilibrium given by the user) or else about the first stable equilibrium found."""
     s = d.state
+    if d.velocity_constraints:
+        raise InputError(
+            _where(d),
+            "equilibria and normal modes are not computed with velocity constraints: they"
+            " confine the velocities to a subspace that moves with the state, and linearizing"
+            " M q̈ = F without them would give wrong modes (an integrable one can be written"
+            " under 'constraints' and eliminated)",
+        )
     if d.multipliers:
         raise InputError(
             _where(d),

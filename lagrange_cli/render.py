@@ -351,6 +351,16 @@ def _lead(d: Derivation, i: int) -> tuple[sp.Symbol, ...]:
     return (own, *[a for a in d.state.qdd if a != own], *d.multipliers)
 
 
+def _roles(d: Derivation, name: Any) -> str:
+    """`` (λ₁: holonomic; λ₂: velocity)``, the multipliers' roles, with velocity constraints."""
+    if not d.velocity_constraints:
+        return ""
+    m = len(d.system.constraints)
+    groups = [(d.multipliers[:m], "holonomic"), (d.multipliers[m:], "velocity")]
+    parts = [", ".join(name(x.name) for x in lams) + f": {what}" for lams, what in groups if lams]
+    return " (" + "; ".join(parts) + ")"
+
+
 def _title(d: Derivation) -> str:
     return d.system.title or d.system.name
 
@@ -362,8 +372,8 @@ def render_text(d: Derivation, sections: Sequence[Section] = ()) -> str:
     lines.append("Euler–Lagrange equations")
     lines += [f"  {text_sum(e, _lead(d, i))} = 0" for i, e in enumerate(d.equations)]
     if d.multipliers:
-        lines += ["", "Constraints"]
-        lines += [f"  {text_expr(c)} = 0" for c in s.constraints]
+        lines += ["", "Constraints" + _roles(d, unicode_name)]
+        lines += [f"  {text_expr(c)} = 0" for c in (*s.constraints, *d.velocity_constraints)]
     lines.append("")
     if d.accelerations is not None:
         lines.append("Accelerations")
@@ -387,8 +397,8 @@ def _latex_rows(d: Derivation, sections: Sequence[Section] = ()) -> list[str]:
     rows.append("\\intertext{Euler--Lagrange equations:}")
     rows += [f"{latex_sum(e, _lead(d, i))} &= 0" for i, e in enumerate(d.equations)]
     if d.multipliers:
-        rows.append("\\intertext{Constraints:}")
-        rows += [f"{latex_expr(c)} &= 0" for c in d.system.constraints]
+        rows.append(f"\\intertext{{Constraints{_roles(d, lambda m: f'${latex_name(m)}$')}:}}")
+        rows += [f"{latex_expr(c)} &= 0" for c in (*d.system.constraints, *d.velocity_constraints)]
     if d.accelerations is not None:
         rows.append("\\intertext{Accelerations:}")
         rows += [f"{latex_name(qdd.name)} &= {latex_expr(a)}" for qdd, a in _acceleration_pairs(d)]
@@ -525,8 +535,9 @@ def render_markdown(d: Derivation, sections: Sequence[Section] = ()) -> str:
         "",
     ]
     if d.multipliers:
-        parts += ["## Constraints", ""]
-        parts += [_md_block([f"{latex_expr(c)} &= 0" for c in s.constraints]), ""]
+        parts += ["## Constraints" + _roles(d, lambda m: f"${latex_name(m)}$"), ""]
+        every = (*s.constraints, *d.velocity_constraints)
+        parts += [_md_block([f"{latex_expr(c)} &= 0" for c in every]), ""]
     if d.accelerations is not None:
         parts += ["## Accelerations", ""]
         parts += [
@@ -588,11 +599,30 @@ def to_json_dict(d: Derivation) -> dict[str, Any]:
             for j in range(len(d.multipliers))
         ],
         "constraint_bias": [json_expr(e) for e in d.constraint_bias],
+        **_velocity_json(d),
         "solve_status": d.solve_status,
         "parameter_values": {p.name: p.value for p in s.parameters if p.value is not None},
         "initial": dict(s.initial),
         "notes": list(d.notes),
         "units": dict(s.units),
+    }
+
+
+def _velocity_json(d: Derivation) -> dict[str, Any]:
+    """The velocity constraints g = a·q̇ + b: as derived, a = ∂g/∂q̇ (rows m+1 … of
+    ``constraint_jacobian``) and b = g at q̇ = 0."""
+    st = d.state
+    m = len(d.system.constraints)
+    rest = {v: sp.S.Zero for v in st.qd}
+    return {
+        "velocity_constraints": [json_expr(g) for g in d.velocity_constraints],
+        "velocity_constraint_jacobian": [
+            [json_expr(d.constraint_jacobian[m + k, i]) for i in range(st.n)]
+            for k in range(len(d.velocity_constraints))
+        ],
+        "velocity_constraint_offset": [
+            json_expr(g.xreplace(rest)) for g in d.velocity_constraints
+        ],
     }
 
 

@@ -84,6 +84,13 @@ KEYS: tuple[Key, ...] = (
         doc="holonomic constraints f(q, t) = 0, each with a multiplier lambda_j",
     ),
     Key(
+        "velocity_constraints",
+        "list of expressions",
+        default="none",
+        doc="constraints a(q, t)·q̇ + b(q, t) = 0 linear in the velocities (rolling, skates),"
+        " each with a multiplier lambda_{m+k} after the m holonomic ones",
+    ),
+    Key(
         "initial",
         "mapping name -> number",
         default="none",
@@ -221,6 +228,7 @@ class Spec:
     dissipation: Text | None = None
     forces: tuple[tuple[Text, Text], ...] = ()
     constraints: tuple[Text, ...] = ()
+    velocity_constraints: tuple[Text, ...] = ()
     initial: tuple[tuple[Text, Text], ...] = ()
     time_unit: Text | None = None  # issue 7: units
     coordinate_units: tuple[tuple[Text, Text], ...] = ()
@@ -639,6 +647,9 @@ class _Validator:
             elif isinstance(item, yaml.ScalarNode) and self.cut_by_comma(item):
                 return None  # what follows is the rest of the cut expression
         return tuple(out)
+
+    def key_velocity_constraints(self, node: yaml.Node) -> tuple[Text, ...] | None:
+        return self.key_constraints(node)
 
     def key_initial(self, node: yaml.Node) -> tuple[tuple[Text, Text], ...] | None:
         return self.pairs(node, "initial values", "a number")

@@ -169,12 +169,17 @@ def transcript(d: Derivation) -> tuple[Step, ...]:
     ]
     if system.dissipation != 0:
         energy_rows.append(Row(Label("R", "R", "R"), system.dissipation))
-    for f in system.constraints:
+    for f in (*system.constraints, *d.velocity_constraints):
         energy_rows.append(Row(f, sp.S.Zero))
     title = "Kinetic energy, potential energy, Lagrangian"
+    holonomic = len(system.constraints)
     if system.constraints:
         title += "; constraints, with multipliers " + ", ".join(
-            unicode_name(m.name) for m in d.multipliers
+            unicode_name(m.name) for m in d.multipliers[:holonomic]
+        )
+    if d.velocity_constraints:
+        title += "; velocity constraints g_k = 0, with multipliers " + ", ".join(
+            unicode_name(m.name) for m in d.multipliers[holonomic:]
         )
     steps.append(Step("lagrangian", title, tuple(energy_rows)))
 
@@ -210,10 +215,17 @@ def transcript(d: Derivation) -> tuple[Step, ...]:
             if rate == 0:
                 continue
             residual -= m * rate
-            name = f"∂f{j + 1}/∂{unicode_name(q.name)}"
-            text += f" − {unicode_name(m.name)}·{name}"
-            latex += f" - {latex_name(m.name)} \\frac{{\\partial f_{{{j + 1}}}}}"
-            latex += f"{{\\partial {latex_name(q.name)}}}"
+            if j < holonomic:
+                name = f"∂f{j + 1}/∂{unicode_name(q.name)}"
+                text += f" − {unicode_name(m.name)}·{name}"
+                latex += f" - {latex_name(m.name)} \\frac{{\\partial f_{{{j + 1}}}}}"
+                latex += f"{{\\partial {latex_name(q.name)}}}"
+            else:  # a velocity constraint g_k: its coefficient a_k = ∂g_k/∂q̇
+                k = j - holonomic + 1
+                name = f"∂g{k}/∂{unicode_name(qd.name)}"
+                text += f" − {unicode_name(m.name)}·{name}"
+                latex += f" - {latex_name(m.name)} \\frac{{\\partial g_{{{k}}}}}"
+                latex += f"{{\\partial {latex_name(qd.name)}}}"
         lead = (st.qdd[i], *[a for a in st.qdd if a != st.qdd[i]], *d.multipliers)
         rows.append(Row(Label(text, latex, "euler_lagrange"), tidy(residual), leading=lead))
         rows.append(Row(d.equations[i], sp.S.Zero, leading=lead))

@@ -594,6 +594,8 @@ class _Checker:
             self.expression(text, f"force on '{coordinate.value}'", expected)
         for text in spec.constraints:
             self.expression(text, "constraint")
+        for text in spec.velocity_constraints:
+            self.expression(text, "velocity constraint")
 
     def expression(
         self, text: Text, what: str, expected: Dimension | None = None

@@ -6,8 +6,8 @@
 - The *energy function* h = Σ q̇_i ∂L/∂q̇_i − L obeys dh/dt = −∂L/∂t + Σ q̇_i (Q_i − ∂R/∂q̇_i)
   + Σ_j λ_j ∂f_j/∂t (Goldstein §2.7), so it is conserved when L has no explicit time
   dependence, nothing dissipates or drives the system and the constraints are fixed in time.
-  A velocity constraint a·q̇ + b = 0 adds the power λ a·q̇ = −λ b: none when b = 0 and a has no
-  explicit time (ideal constraints; Neimark & Fufaev ch. III). Its force λ a_q also acts on a
+  A velocity constraint a·q̇ + b = 0 adds the power λ a·q̇ = −λ b: none when b = 0, even where
+  a depends on time (ideal constraints; Neimark & Fufaev ch. III). Its force λ a_q also acts on a
   cyclic q whose velocity it involves, so p_q is then not conserved (the Chaplygin sled's x).
   h = T + U exactly when T is a homogeneous quadratic form in the velocities and U does not
   depend on them — not, for example, on a hoop spinning at a fixed rate, where h = T₂ − T₀ + U.
@@ -128,22 +128,23 @@ def _energy(d: Derivation) -> tuple[Conserved | None, str]:
         reasons.append("a generalized force acts on " + ", ".join(forced))
     if any(s.time in f.free_symbols for f in system.constraints):
         reasons.append("a constraint moves with time")
-    # a velocity constraint a·q̇ + b = 0 does work λ·a·q̇ = −λ·b: none when b = 0 (and a = a(q))
+    # a velocity constraint a·q̇ + b = 0 does work λ·a·q̇ = −λ·b: none when b = 0, even when a
+    # depends on time (the force stays perpendicular to every allowed velocity)
     rest = {v: sp.S.Zero for v in s.qd}
-    if any(s.time in g.free_symbols for g in system.velocity_constraints):
-        reasons.append("a velocity constraint depends on time")
-    elif any(_is_zero(g.xreplace(rest)) is not True for g in system.velocity_constraints):
+    if any(_is_zero(g.xreplace(rest)) is not True for g in system.velocity_constraints):
         reasons.append(
-            "a velocity constraint a·q̇ + b = 0 has a part b without velocities, so its force"
-            " does work (−λ·b)"
+            "a velocity constraint a·q̇ + b = 0 has a part b ≠ 0 without velocities, so its"
+            " force does work (power −λ·b)"
         )
     if reasons:
         return None, "; ".join(reasons)
     cause = "L does not depend on time, and no dissipation, force or moving constraint acts"
     if system.velocity_constraints:
+        moving = any(s.time in g.free_symbols for g in system.velocity_constraints)
         cause += (
-            "; the velocity constraints a(q)·q̇ = 0 are ideal (no time, no part without"
-            " velocities), so their forces do no work"
+            "; the velocity constraints a·q̇ = 0 have no part without velocities (b = 0), so"
+            " their forces do no work (power λ·a·q̇ = 0)"
+            + (", though a depends on time" if moving else "")
         )
     total = _is_total_energy(d)
     if total is True:

@@ -54,6 +54,9 @@ from .trigpoly import Poly, Ring, add_into, constant, scale
 SOLVE_BUDGET = 12
 #: ``solve="auto"`` does not expand the determinant of more than this many unknowns (q̈ and λ).
 AUTO_MAX_UNKNOWNS = 5
+#: … not counting up to this many multipliers of velocity constraints, whose rows are sparse
+#: (a few first-order terms each): the 3-D rolling disc and a two-wheeled robot have 2 and 3.
+AUTO_VELOCITY_ROWS = 3
 #: A determinant or numerator with more terms than this is not laid out (``solve="always"``).
 EXPANSION_BUDGET = 40_000
 
@@ -315,7 +318,8 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         status = "not requested"
     else:
         with timer("solve"):
-            solved = _cramer(ring, M, F, A, b, auto=solve == "auto")
+            sparse = min(len(system.velocity_constraints), AUTO_VELOCITY_ROWS)
+            solved = _cramer(ring, M, F, A, b, auto=solve == "auto", sparse_rows=sparse)
         if solved is None:
             status = "singular"
             notes.append(
@@ -399,11 +403,13 @@ def _cramer(
     A: list[list[Poly]],
     b: list[Poly],
     auto: bool = False,
+    sparse_rows: int = 0,
 ) -> tuple[list[Poly], list[Poly]] | str | None:
     """q̈ = numerator/denominator from [[M, −Aᵀ], [A, 0]] [q̈; λ] = [F; −b] by Cramer's rule.
 
     None if the system is singular; a note (why not) if ``auto`` finds the system too large
-    (:data:`AUTO_MAX_UNKNOWNS`, :data:`SOLVE_BUDGET`) or an expansion exceeds
+    (:data:`AUTO_MAX_UNKNOWNS` beyond ``sparse_rows`` rows of velocity constraints,
+    :data:`SOLVE_BUDGET`) or an expansion exceeds
     :data:`EXPANSION_BUDGET`.
     """
     n, m = len(M), len(A)
@@ -424,7 +430,7 @@ def _cramer(
         "the system is large ({}): showing the mass-matrix form M q̈ = F;"
         " use --solve always for explicit accelerations"
     )
-    if auto and size > AUTO_MAX_UNKNOWNS:
+    if auto and size - sparse_rows > AUTO_MAX_UNKNOWNS:
         return large.format(f"{size} unknown accelerations and multipliers, coupled")
     minors = _Minors(ring, K)
     try:

@@ -125,13 +125,18 @@ def conserves_energy(derivation: Derivation) -> bool:
         return False
     if time in derivation.lagrangian.free_symbols:
         return False
-    return not any(time in c.free_symbols for c in system.constraints)
+    if any(time in c.free_symbols for c in system.constraints):
+        return False
+    # a velocity constraint a·q̇ + b = 0 does work −λ·b: none when b = 0
+    rest = {v: 0 for v in system.state.qd}
+    return not any(g.xreplace(rest) != 0 for g in derivation.velocity_constraints)
 
 
 def needed_parameters(derivation: Derivation) -> set[str]:
     """Names of the parameters that the motion, energy, constraints or positions depend on."""
     system = derivation.system
     exprs: list[Any] = [derivation.kinetic, derivation.potential, *system.constraints]
+    exprs += list(derivation.velocity_constraints)
     if derivation.accelerations is not None:
         exprs += list(derivation.accelerations.values())
     else:
@@ -151,7 +156,7 @@ class Model:
 
     ``rhs(t, y)`` → dy/dt (a list); the others take an array of times (N,) and of states
     (N, 2n) and return arrays: ``energy`` (N,), ``constraints`` (m, N), ``positions`` one
-    (N, dim) array per body.
+    (N, dim) array per body, ``velocity_constraints`` (k, N) the values of a·q̇ + b.
     """
 
     derivation: Derivation
@@ -164,6 +169,7 @@ class Model:
     positions: Callable[[Any, Any], list[Any]]
     conserves_energy: bool
     source: str
+    velocity_constraints: Callable[[Any, Any], Any] | None = None
 
     @property
     def n(self) -> int:
@@ -190,6 +196,7 @@ def build_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
     values = {p.symbol: parameters[p.name] for p in system.parameters if p.name in parameters}
     energy_fn = _vectorized([derivation.kinetic + derivation.potential], args, values)
     constraint_fn = _vectorized(list(system.constraints), args, values)
+    velocity_fn = _vectorized(list(derivation.velocity_constraints), args, values)
     bodies = system.bodies
     position_fns = [_vectorized(list(b.position), args, values) for b in bodies]
 
@@ -212,6 +219,7 @@ def build_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
         positions=positions,
         conserves_energy=conserves_energy(derivation),
         source=source,
+        velocity_constraints=velocity_fn,
     )
 
 

@@ -43,6 +43,8 @@ class Result:
     energy_drift: float | None  # max |E − E0| / scale, None where energy is not conserved
     constraint_drift: float | None  # max |f_j(q, t)| over the trajectory, None without constraints
     messages: tuple[str, ...] = field(default=())
+    #: max |a_k·q̇ + b_k| over the trajectory, one per velocity constraint
+    velocity_constraint_drift: tuple[float, ...] = ()
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -68,6 +70,9 @@ class Result:
             parts.append("energy not conserved (dissipation, forces or explicit time dependence)")
         if self.constraint_drift is not None:
             parts.append(f"constraint drift {self.constraint_drift:.2e}")
+        if self.velocity_constraint_drift:
+            drifts = ", ".join(f"{x:.2e}" for x in self.velocity_constraint_drift)
+            parts.append(f"velocity constraint drift {drifts}")
         return "; ".join(parts)
 
 
@@ -114,6 +119,9 @@ def simulate(
                 f"the initial state violates a constraint by {worst:.3g}; the motion keeps"
                 " the violation (choose initial values that satisfy every constraint)"
             )
+    velocity = model.velocity_constraints
+    if velocity is not None and model.derivation.velocity_constraints:
+        _check_initial_velocities(model, y0_array)
     try:
         with np.errstate(all="ignore"):
             solution = solve_ivp(
@@ -153,6 +161,9 @@ def simulate(
     constraint_drift = None
     if model.derivation.system.constraints:
         constraint_drift = float(np.max(np.abs(model.constraints(grid, y))))
+    velocity_drift: tuple[float, ...] = ()
+    if velocity is not None and model.derivation.velocity_constraints:
+        velocity_drift = tuple(float(x) for x in np.max(np.abs(velocity(grid, y)), axis=1))
     return Result(
         model=model,
         t=grid,
@@ -166,7 +177,38 @@ def simulate(
         energy_drift=energy_drift,
         constraint_drift=constraint_drift,
         messages=tuple(messages),
+        velocity_constraint_drift=velocity_drift,
     )
+
+
+#: An initial state violates a velocity constraint when |a·q̇ + b| exceeds this, relative to
+#: the size of its terms.
+VELOCITY_TOLERANCE = 1e-9
+
+
+def _check_initial_velocities(model: Model, y0: Any) -> None:
+    """Refuse initial velocities off the constraint manifold, naming the violated constraint.
+
+    The equations keep a·q̇ + b constant along the motion (ġ = 0 is what they enforce), so a
+    start with g ≠ 0 would be a different, wrong motion.
+    """
+    import numpy as np
+
+    from .render import text_expr
+
+    d = model.derivation
+    assert model.velocity_constraints is not None
+    values = model.velocity_constraints(np.zeros(1), y0[None, :])[:, 0]
+    scale = 1.0 + float(np.max(np.abs(y0[model.n :])))
+    for k, (g, value) in enumerate(zip(d.velocity_constraints, values, strict=True)):
+        if not abs(value) > VELOCITY_TOLERANCE * scale:  # a NaN is a violation too
+            continue
+        raise InputError(
+            Location(_system_file(model)),
+            f"the initial velocities violate velocity constraint {k + 1},"
+            f" {text_expr(g)} = 0: it is {value:.6g} at t = 0 (choose initial velocities that"
+            " satisfy every velocity constraint; a missing velocity is 0)",
+        )
 
 
 def _system_file(model: Model) -> str:
@@ -221,6 +263,7 @@ def to_json(result: Result) -> str:
         "evaluations": result.evaluations,
         "energy_drift": result.energy_drift,
         "constraint_drift": result.constraint_drift,
+        "velocity_constraint_drift": list(result.velocity_constraint_drift),
         "units": column_units(result),
     }
     return json.dumps(data, allow_nan=False) + "\n"

@@ -64,6 +64,8 @@ CASES = [
     ("damped_driven_oscillator", "auto"),
     ("clashing", "auto"),
     ("clashing", "never"),
+    ("chaplygin_sled", "auto"),  # velocity constraints: explicit, and solved at each call
+    ("differential_drive_robot", "never"),
 ]
 
 
@@ -212,7 +214,11 @@ def test_js_output_runs_under_node(name: str, solve: str, tmp_path: Path) -> Non
         close(row, reference(d, t, y))
 
 
-OCTAVE_CASES = [c for c in CASES if c[0] in ("elastic_pendulum", "cartesian_pendulum", "clashing")]
+OCTAVE_CASES = [
+    c
+    for c in CASES
+    if c[0] in ("elastic_pendulum", "cartesian_pendulum", "clashing", "differential_drive_robot")
+]
 
 
 @pytest.mark.parametrize(("name", "solve"), OCTAVE_CASES)

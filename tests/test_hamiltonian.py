@@ -79,7 +79,11 @@ def _hamiltonian_trajectory(d: Derivation, times: np.ndarray) -> np.ndarray:
         # + φ_t = 0 is linear in λ, because ṗ is.
         A = sp.Matrix([[sp.diff(f, q) for q in s.q] for f in d.system.constraints])
         f_t = sp.Matrix([sp.diff(f, s.time) for f in d.system.constraints])
-        phi = (A * G + f_t).xreplace(values)
+        phi = (A * G + f_t) if d.system.constraints else sp.zeros(0, 1)
+        # a velocity constraint g(q, q̇, t) = 0 is itself a constraint velocity, at q̇ = ∂H/∂p
+        at = dict(zip(s.qd, G, strict=True))
+        held = [g.xreplace(at) for g in d.system.velocity_constraints]
+        phi = sp.Matrix.vstack(phi, sp.Matrix(len(held), 1, held)).xreplace(values)
         constraint = phi.jacobian(s.q) * G + phi.jacobian(p) * P + sp.diff(phi, s.time)
         coefficients = constraint.jacobian(lambdas)
         rest = constraint.xreplace({lam: 0 for lam in lambdas})

@@ -23,6 +23,7 @@ SYSTEMS = [
     "double_pendulum",
     "cartesian_pendulum",
     "atwood_machine",
+    "chaplygin_sled",  # velocity constraints
 ]
 EXTENSIONS = {"text": "txt", "latex": "tex", "json": "json", "markdown": "md"}
 

@@ -620,9 +620,7 @@ def _velocity_json(d: Derivation) -> dict[str, Any]:
             [json_expr(d.constraint_jacobian[m + k, i]) for i in range(st.n)]
             for k in range(len(d.velocity_constraints))
         ],
-        "velocity_constraint_offset": [
-            json_expr(g.xreplace(rest)) for g in d.velocity_constraints
-        ],
+        "velocity_constraint_offset": [json_expr(g.xreplace(rest)) for g in d.velocity_constraints],
     }
 
 

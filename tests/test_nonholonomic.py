@@ -229,12 +229,14 @@ def _rolling_disc_kane() -> tuple[me.KanesMethod, dict[Any, str], dict[sp.Symbol
     Y = N.orientnew("Y", "Axis", [psi, N.z])
     L = Y.orientnew("L", "Axis", [th, Y.x])
     R = L.orientnew("R", "Axis", [ph, L.y])
-    O = me.Point("O")
-    O.set_vel(N, 0)
-    C = O.locatenew("C", x * N.x + y * N.y)  # the contact point on the plane
+    origin = me.Point("O")
+    origin.set_vel(N, 0)
+    C = origin.locatenew("C", x * N.x + y * N.y)  # the contact point on the plane
     D = C.locatenew("D", r * L.z)  # the disc's centre
-    D.set_vel(N, D.pos_from(O).dt(N))
-    disc = me.RigidBody("disc", D, R, m, (me.inertia(L, m * r**2 / 4, m * r**2 / 2, m * r**2 / 4), D))
+    D.set_vel(N, D.pos_from(origin).dt(N))
+    disc = me.RigidBody(
+        "disc", D, R, m, (me.inertia(L, m * r**2 / 4, m * r**2 / 2, m * r**2 / 4), D)
+    )
     # the material point of the disc at the contact has no velocity (no slip)
     contact = D.vel(N) + R.ang_vel_in(N).cross(-r * L.z)
     qd = [x.diff(), y.diff(), psi.diff(), th.diff(), ph.diff()]
@@ -269,7 +271,7 @@ def test_rolling_disc_matches_kanes_method_at_random_states() -> None:
         _close(_ours(d, state), _kane_accelerations(kane, speeds, state, params), 1e-8)
 
 
-# -- Kane's method: the two-wheeled robot; and its reduced equations --------------------------------
+# -- Kane's method: the two-wheeled robot; and its reduced equations ----------------------------
 def _robot_kane() -> tuple[me.KanesMethod, dict[Any, str], dict[sp.Symbol, float]]:
     x, y, th, pr, pl = me.dynamicsymbols("x y theta phi_r phi_l")
     u = me.dynamicsymbols("v1:6")
@@ -278,10 +280,10 @@ def _robot_kane() -> tuple[me.KanesMethod, dict[Any, str], dict[sp.Symbol, float
     B = N.orientnew("B", "Axis", [th, N.z])
     Wr = B.orientnew("Wr", "Axis", [pr, B.y])
     Wl = B.orientnew("Wl", "Axis", [pl, B.y])
-    O = me.Point("O")
-    O.set_vel(N, 0)
-    P = O.locatenew("P", x * N.x + y * N.y)  # the middle of the axle
-    P.set_vel(N, P.pos_from(O).dt(N))
+    origin = me.Point("O")
+    origin.set_vel(N, 0)
+    P = origin.locatenew("P", x * N.x + y * N.y)  # the middle of the axle
+    P.set_vel(N, P.pos_from(origin).dt(N))
     G = P.locatenew("G", d * B.x)
     G.v2pt_theory(P, N, B)
     Pr = P.locatenew("Pr", -b * B.y)  # right wheel (B.y points left)
@@ -365,10 +367,10 @@ def _belt_kane() -> tuple[me.KanesMethod, dict[Any, str], dict[sp.Symbol, float]
     m, J, V, w = sp.symbols("m J V w", positive=True)
     N = me.ReferenceFrame("N")
     B = N.orientnew("B", "Axis", [ph, N.z])
-    O = me.Point("O")
-    O.set_vel(N, 0)
-    P = O.locatenew("P", x * N.x + y * N.y)
-    P.set_vel(N, P.pos_from(O).dt(N))
+    origin = me.Point("O")
+    origin.set_vel(N, 0)
+    P = origin.locatenew("P", x * N.x + y * N.y)
+    P.set_vel(N, P.pos_from(origin).dt(N))
     body = me.RigidBody("skate", P, B, m, (me.inertia(B, 0, 0, J), P))
     belt = V * sp.sin(w * t) * N.y
     qd = [x.diff(), y.diff(), ph.diff()]

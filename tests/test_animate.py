@@ -121,6 +121,8 @@ def simulated(name: str, t_end: float, *extra: str) -> list[float]:
         ("double_pendulum", ("--solve", "never")),  # the page solves M q̈ = F itself
         ("kapitza_pendulum", ()),  # explicit time dependence
         ("elastic_pendulum", ("--set", "k=30", "--initial", "theta_dot=0.4")),
+        ("chaplygin_sled", ()),  # a velocity constraint
+        ("differential_drive_robot", ("--solve", "never")),  # three, solved in the page
     ],
 )
 def test_page_matches_simulate(

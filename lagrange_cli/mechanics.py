@@ -324,7 +324,13 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
             status = "singular"
             notes.append(
                 "the mass matrix is singular: the accelerations are not determined by these"
-                " equations (a coordinate without inertia, or dependent coordinates)"
+                " equations ("
+                + (
+                    "a coordinate without inertia, dependent coordinates, or constraints that"
+                    " repeat one another)"
+                    if lambdas
+                    else "a coordinate without inertia, or dependent coordinates)"
+                )
             )
         elif isinstance(solved, str):
             status = "skipped"

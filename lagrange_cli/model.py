@@ -68,6 +68,8 @@ class System:
     #: a(q, t)·q̇ + b(q, t), each meaning = 0 (linear in the velocities; multipliers after
     #: those of ``constraints``)
     velocity_constraints: tuple[sp.Expr, ...] = ()
+    #: where each velocity constraint is written (for messages about it)
+    velocity_constraint_locations: tuple[Location, ...] = field(default=(), compare=False)
     initial: tuple[tuple[str, float], ...] = ()
     title: str = ""
     description: str = ""
@@ -256,10 +258,12 @@ class _Builder:
                 continue
             constraints.append(expr)
         velocity_constraints = []
+        velocity_locations = []
         for c in spec.velocity_constraints:
             expr = self.expr(c, "velocity constraint", velocities=True)
             if expr is not None and self._linear_in_velocities(expr, c):
                 velocity_constraints.append(expr)
+                velocity_locations.append(self.loc(c))
         if not (particles or bodies) and kinetic == 0 and not self.errors.diagnostics:
             self.errors.error(
                 self.source.location(spec.root),
@@ -283,6 +287,7 @@ class _Builder:
             forces=tuple(forces),
             constraints=tuple(constraints),
             velocity_constraints=tuple(velocity_constraints),
+            velocity_constraint_locations=tuple(velocity_locations),
             initial=initial,
             title=spec.title,
             description=spec.description,

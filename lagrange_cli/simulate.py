@@ -200,11 +200,12 @@ def _check_initial_velocities(model: Model, y0: Any) -> None:
     assert model.velocity_constraints is not None
     values = model.velocity_constraints(np.zeros(1), y0[None, :])[:, 0]
     scale = 1.0 + float(np.max(np.abs(y0[model.n :])))
+    places = d.system.velocity_constraint_locations
     for k, (g, value) in enumerate(zip(d.velocity_constraints, values, strict=True)):
         if not abs(value) > VELOCITY_TOLERANCE * scale:  # a NaN is a violation too
             continue
         raise InputError(
-            Location(_system_file(model)),
+            places[k] if k < len(places) else Location(_system_file(model)),
             f"the initial velocities violate velocity constraint {k + 1},"
             f" {text_expr(g)} = 0: it is {value:.6g} at t = 0 (choose initial velocities that"
             " satisfy every velocity constraint; a missing velocity is 0)",

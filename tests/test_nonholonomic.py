@@ -157,6 +157,23 @@ velocity_constraints: [y*x_dot + x*y_dot]   # d/dt (x y) = 0
     assert any("integrable" in n for n in d.notes)
     sled = _derive("chaplygin_sled")
     assert not any("integrable" in n for n in sled.notes)
+    # rheonomic and integrable: x − c t is constant; the knife edge and the rolling discs are not
+    moving = derive(parse_system(text.replace("y*x_dot + x*y_dot", "x_dot - 2*t")))
+    assert any("integrable" in n for n in moving.notes)
+    for name in ("knife_edge_incline", "vertical_rolling_disc", "rolling_disc_3d"):
+        assert not any("integrable" in n for n in _derive(name).notes), name
+
+
+def test_constraints_that_repeat_one_another_are_named_as_a_cause() -> None:
+    text = """
+coordinates: [x, y]
+parameters: [m]
+particles: {p: {mass: m, position: [x, y]}}
+velocity_constraints: [x_dot - y_dot, 2*x_dot - 2*y_dot]
+"""
+    d = derive(parse_system(text))
+    assert d.accelerations is None and d.solve_status == "singular"
+    assert any("constraints that repeat one another" in n for n in d.notes)
 
 
 # -- Kane's method: the Chaplygin sled -----------------------------------------------------------
@@ -519,6 +536,7 @@ def test_inconsistent_initial_velocity_is_refused_with_the_constraint_named() ->
     result = CliRunner().invoke(main, ["simulate", path, "--initial", "y_dot=0.2"])
     assert result.exit_code == 2
     assert result.stdout == ""
+    assert result.stderr.startswith(f"{path}:19:5: error: the initial velocities violate")
     assert "violate velocity constraint 1, " in result.stderr
     assert "sin(θ) + " in result.stderr and "·cos(θ) = 0: it is 0.2 at t = 0" in result.stderr
 

@@ -31,4 +31,4 @@ velocity_constraints:
   - -x_dot*sin(theta) + y_dot*cos(theta)                      # no sideways slip
   - x_dot*cos(theta) + y_dot*sin(theta) + b*theta_dot - r*phi_r_dot   # right wheel rolls
   - x_dot*cos(theta) + y_dot*sin(theta) - b*theta_dot - r*phi_l_dot   # left wheel rolls
-initial: {x: 0, y: 0, theta: 0, phi_r: 0, phi_l: 0}
+initial: {x: 0, y: 0, theta: 0, phi_r: 0, phi_l: 0, x_dot: 0, y_dot: 0, theta_dot: 0, phi_r_dot: 0, phi_l_dot: 0}

@@ -22,4 +22,5 @@ potential: m*g*r*cos(theta)
 velocity_constraints:
   - x_dot - r*phi_dot*cos(psi)
   - y_dot - r*phi_dot*sin(psi)
-initial: {x: 0, y: 0, psi: 0, theta: 0.1, phi: 0, x_dot: 1.0, psi_dot: 0.5, phi_dot: 5.0}
+initial:
+  {x: 0, y: 0, psi: 0, theta: 0.1, phi: 0, x_dot: 1.0, y_dot: 0, psi_dot: 0.5, theta_dot: 0, phi_dot: 5.0}

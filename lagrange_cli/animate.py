@@ -128,6 +128,7 @@ def page(
 
     from .codegen import build_program, emit_js, emit_js_function
     from .numeric import (
+        check_initial_velocities,
         conserves_energy,
         needed_parameters,
         resolve_initial,
@@ -139,6 +140,7 @@ def page(
     system = derivation.system
     values = resolve_parameters(system, assignments, needed=needed_parameters(derivation))
     y0 = resolve_initial(system, initial)
+    check_initial_velocities(derivation, values, y0)
     program = build_program(derivation, "js")
     rhs = emit_js(program, module_footer=False)
     coords = set(system.state.q)

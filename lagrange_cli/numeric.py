@@ -117,6 +117,44 @@ def resolve_initial(system: System, overrides: Sequence[str] = ()) -> list[float
     return [values.get(name, 0.0) for name in allowed]
 
 
+#: An initial state violates a velocity constraint when |a·q̇ + b| exceeds this, relative to
+#: 1 + the largest initial velocity.
+VELOCITY_TOLERANCE = 1e-9
+
+
+def check_initial_velocities(
+    derivation: Derivation, parameters: dict[str, float], y0: Sequence[float]
+) -> None:
+    """Refuse initial velocities off the constraint manifold, naming the violated constraint.
+
+    The equations keep a·q̇ + b constant along the motion (ġ = 0 is what they enforce), so a
+    start with g ≠ 0 would be a different, wrong motion.
+    """
+    import sympy as sp
+
+    from .render import text_expr
+
+    system = derivation.system
+    s = system.state
+    values: dict[Any, Any] = {p.symbol: parameters[p.name] for p in system.parameters
+                              if p.name in parameters}  # fmt: skip
+    values.update(zip((*s.q, *s.qd), (sp.Float(v) for v in y0), strict=True))
+    values[s.time] = sp.S.Zero
+    scale = 1.0 + max((abs(v) for v in y0[s.n :]), default=0.0)
+    places = system.velocity_constraint_locations
+    for k, g in enumerate(derivation.velocity_constraints):
+        value = complex(sp.sympify(g).xreplace(values).evalf())
+        if abs(value) <= VELOCITY_TOLERANCE * scale:  # a NaN fails this too
+            continue
+        shown = f"{value.real:.6g}" if abs(value.imag) < 1e-300 else f"{value:.6g}"
+        raise InputError(
+            places[k] if k < len(places) else _file_location(system),
+            f"the initial velocities violate velocity constraint {k + 1},"
+            f" {text_expr(g)} = 0: it is {shown} at t = 0 (choose initial velocities that"
+            " satisfy every velocity constraint; a missing velocity is 0)",
+        )
+
+
 def conserves_energy(derivation: Derivation) -> bool:
     """True when T + U is a constant of the motion: no dissipation, forces or explicit time."""
     system = derivation.system

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from .errors import InputError, Location
-from .numeric import Model
+from .numeric import Model, check_initial_velocities
 
 DEFAULT_METHOD = "DOP853"
 DEFAULT_RTOL = 1e-11
@@ -120,8 +120,7 @@ def simulate(
                 " the violation (choose initial values that satisfy every constraint)"
             )
     velocity = model.velocity_constraints
-    if velocity is not None and model.derivation.velocity_constraints:
-        _check_initial_velocities(model, y0_array)
+    check_initial_velocities(model.derivation, model.parameters, y0)
     try:
         with np.errstate(all="ignore"):
             solution = solve_ivp(
@@ -179,37 +178,6 @@ def simulate(
         messages=tuple(messages),
         velocity_constraint_drift=velocity_drift,
     )
-
-
-#: An initial state violates a velocity constraint when |a·q̇ + b| exceeds this, relative to
-#: the size of its terms.
-VELOCITY_TOLERANCE = 1e-9
-
-
-def _check_initial_velocities(model: Model, y0: Any) -> None:
-    """Refuse initial velocities off the constraint manifold, naming the violated constraint.
-
-    The equations keep a·q̇ + b constant along the motion (ġ = 0 is what they enforce), so a
-    start with g ≠ 0 would be a different, wrong motion.
-    """
-    import numpy as np
-
-    from .render import text_expr
-
-    d = model.derivation
-    assert model.velocity_constraints is not None
-    values = model.velocity_constraints(np.zeros(1), y0[None, :])[:, 0]
-    scale = 1.0 + float(np.max(np.abs(y0[model.n :])))
-    places = d.system.velocity_constraint_locations
-    for k, (g, value) in enumerate(zip(d.velocity_constraints, values, strict=True)):
-        if not abs(value) > VELOCITY_TOLERANCE * scale:  # a NaN is a violation too
-            continue
-        raise InputError(
-            places[k] if k < len(places) else Location(_system_file(model)),
-            f"the initial velocities violate velocity constraint {k + 1},"
-            f" {text_expr(g)} = 0: it is {value:.6g} at t = 0 (choose initial velocities that"
-            " satisfy every velocity constraint; a missing velocity is 0)",
-        )
 
 
 def _system_file(model: Model) -> str:

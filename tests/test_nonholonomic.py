@@ -575,3 +575,16 @@ def test_hamiltonian_carries_the_constraint_in_momenta() -> None:
     number = float(g.xreplace(values).xreplace(at_q).xreplace(dict(zip(momenta, p, strict=True))))
     assert number == pytest.approx(-0.3 * math.sin(0.5) - 0.4 * math.cos(0.5), rel=1e-12)
     assert "lambda_1" in data["hamilton_equations"]["p_x_dot"]
+
+
+def test_animate_refuses_inconsistent_initial_velocities(tmp_path: Path) -> None:
+    target = tmp_path / "page.html"
+    path = str(SYSTEMS / "chaplygin_sled.yaml")
+    args = ["animate", path, "--initial", "y_dot=0.2", "-o", str(target)]
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 2
+    assert "violate velocity constraint 1" in result.stderr
+    assert not target.exists()
+    ok = CliRunner().invoke(main, ["animate", path, "-o", str(target)])
+    assert ok.exit_code == 0, ok.output
+    assert target.exists()

@@ -140,7 +140,7 @@ def page(
     system = derivation.system
     values = resolve_parameters(system, assignments, needed=needed_parameters(derivation))
     y0 = resolve_initial(system, initial)
-    check_initial_velocities(derivation, values, y0)
+    y0, _ = check_initial_velocities(derivation, values, y0)  # rounding removed, else refused
     program = build_program(derivation, "js")
     rhs = emit_js(program, module_footer=False)
     coords = set(system.state.q)

@@ -117,42 +117,84 @@ def resolve_initial(system: System, overrides: Sequence[str] = ()) -> list[float
     return [values.get(name, 0.0) for name in allowed]
 
 
-#: An initial state violates a velocity constraint when |a·q̇ + b| exceeds this, relative to
-#: 1 + the largest initial velocity.
+#: Initial velocities within this of every velocity constraint (|a·q̇ + b| relative to
+#: 1 + max |q̇|) are on them; up to :data:`PROJECTION_TOLERANCE` off (rounded values) they are
+#: projected onto them, with a warning; further off they are refused.
 VELOCITY_TOLERANCE = 1e-9
+PROJECTION_TOLERANCE = 1e-6
 
 
 def check_initial_velocities(
     derivation: Derivation, parameters: dict[str, float], y0: Sequence[float]
-) -> None:
-    """Refuse initial velocities off the constraint manifold, naming the violated constraint.
+) -> tuple[list[float], str]:
+    """``y0`` with its velocities on the velocity constraints, and a note when they were moved.
 
     The equations keep a·q̇ + b constant along the motion (ġ = 0 is what they enforce), so a
-    start with g ≠ 0 would be a different, wrong motion.
+    start with g ≠ 0 would be a different, wrong motion: a violation beyond rounding is refused,
+    naming the constraint. A small one is removed by the smallest change of the velocities in
+    the kinetic-energy metric, Δq̇ = −M⁻¹aᵀ (a M⁻¹ aᵀ)⁻¹ g (the velocity jump an impulsive
+    constraint force would give).
     """
+    import numpy as np
     import sympy as sp
 
     from .render import text_expr
 
     system = derivation.system
     s = system.state
-    values: dict[Any, Any] = {p.symbol: parameters[p.name] for p in system.parameters
+    out = [float(v) for v in y0]
+    if not derivation.velocity_constraints:
+        return out, ""
+    values: dict[Any, Any] = {p.symbol: sp.Float(parameters[p.name]) for p in system.parameters
                               if p.name in parameters}  # fmt: skip
     values.update(zip((*s.q, *s.qd), (sp.Float(v) for v in y0), strict=True))
     values[s.time] = sp.S.Zero
-    scale = 1.0 + max((abs(v) for v in y0[s.n :]), default=0.0)
+    scale = 1.0 + max((abs(v) for v in out[s.n :]), default=0.0)
     places = system.velocity_constraint_locations
-    for k, g in enumerate(derivation.velocity_constraints):
-        value = complex(sp.sympify(g).xreplace(values).evalf())
-        if abs(value) <= VELOCITY_TOLERANCE * scale:  # a NaN fails this too
-            continue
-        shown = f"{value.real:.6g}" if abs(value.imag) < 1e-300 else f"{value:.6g}"
-        raise InputError(
+
+    def evaluate(e: Any) -> complex:
+        return complex(sp.sympify(sp.sympify(e).xreplace(values)).evalf())
+
+    g = [evaluate(e) for e in derivation.velocity_constraints]
+
+    def refuse(k: int) -> InputError:
+        value = g[k]
+        shown = f"{value.real:.6g}" if value.imag == 0 else f"{value:.6g}"
+        return InputError(
             places[k] if k < len(places) else _file_location(system),
             f"the initial velocities violate velocity constraint {k + 1},"
-            f" {text_expr(g)} = 0: it is {shown} at t = 0 (choose initial velocities that"
-            " satisfy every velocity constraint; a missing velocity is 0)",
+            f" {text_expr(derivation.velocity_constraints[k])} = 0: it is {shown} at t = 0"
+            " (choose initial velocities that satisfy every velocity constraint; a missing"
+            " velocity is 0)",
         )
+
+    for k, value in enumerate(g):
+        if not abs(value) <= PROJECTION_TOLERANCE * scale:  # a NaN is refused too
+            raise refuse(k)
+    if all(abs(value) <= VELOCITY_TOLERANCE * scale for value in g):
+        return out, ""
+    m = len(system.constraints)
+    n = s.n
+    try:
+        M = np.array([[evaluate(x).real for x in row] for row in derivation.mass_matrix.tolist()])
+        A = np.array(
+            [[evaluate(derivation.constraint_jacobian[m + k, i]).real for i in range(n)]
+             for k in range(len(g))]
+        )  # fmt: skip
+        W = np.linalg.solve(M, A.T)  # M⁻¹ aᵀ
+        change = -W @ np.linalg.solve(A @ W, np.array([v.real for v in g]))
+    except np.linalg.LinAlgError:
+        raise refuse(max(range(len(g)), key=lambda k: abs(g[k]))) from None
+    for i in range(n):
+        out[n + i] += float(change[i])
+    moved = [s.qd[i].name for i in range(n) if abs(change[i]) > 0]
+    worst = max(abs(v) for v in g)
+    note = (
+        f"the initial velocities were off the velocity constraints by up to {worst:.2g}"
+        f" (rounded values?): projected onto them, changing {', '.join(moved)} by at most"
+        f" {float(np.max(np.abs(change))):.2g}"
+    )
+    return out, note
 
 
 def conserves_energy(derivation: Derivation) -> bool:

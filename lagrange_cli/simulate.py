@@ -120,7 +120,10 @@ def simulate(
                 " the violation (choose initial values that satisfy every constraint)"
             )
     velocity = model.velocity_constraints
-    check_initial_velocities(model.derivation, model.parameters, y0)
+    projected, note = check_initial_velocities(model.derivation, model.parameters, y0)
+    if note:
+        messages.append(note)
+        y0_array = np.asarray(projected, dtype=float)
     try:
         with np.errstate(all="ignore"):
             solution = solve_ivp(

@@ -373,7 +373,7 @@ rigid_bodies:
   skate: {mass: m, position: [x, y], inertia: J, angle: phi}
 velocity_constraints:
   - x_dot*sin(phi) - (y_dot - V*sin(w*t))*cos(phi)   # no sideways slip relative to the belt
-initial: {x: 0, y: 0, phi: 0.3, phi_dot: 1.0, x_dot: 0.5, y_dot: 0.1532445}
+initial: {x: 0, y: 0, phi: 0.3, phi_dot: 1.0, x_dot: 0.5, y_dot: 0.15466805}
 """
 
 
@@ -588,3 +588,25 @@ def test_animate_refuses_inconsistent_initial_velocities(tmp_path: Path) -> None
     ok = CliRunner().invoke(main, ["animate", path, "-o", str(target)])
     assert ok.exit_code == 0, ok.output
     assert target.exists()
+
+
+def test_rounded_initial_velocities_are_projected_and_said_so() -> None:
+    # the belt skate's y_dot = x_dot tan(phi) = 0.154668049..., written to 8 digits
+    d = derive(parse_system(BELT))
+    model = build_model(d, resolve_parameters(d.system))
+    result = simulate(model, resolve_initial(d.system), t_end=2.0, dt=0.1)
+    assert any("projected onto them" in m for m in result.messages)
+    xd, yd = result.y[0][3], result.y[0][4]
+    assert xd * math.sin(0.3) - yd * math.cos(0.3) == pytest.approx(0, abs=1e-14)
+    assert max(result.velocity_constraint_drift) < 1e-10
+    # the smallest change in the kinetic metric: with M = diag(m, m, J), Δq̇ ∥ a = (sin φ, −cos φ)
+    change = np.array(result.y[0][3:5]) - np.array([0.5, 0.15466805])
+    assert change[0] * math.cos(0.3) + change[1] * math.sin(0.3) == pytest.approx(0, abs=1e-15)
+    path = ROOT / "tests" / "_belt.yaml"
+    try:
+        path.write_text(BELT, encoding="utf-8")
+        cli = CliRunner().invoke(main, ["simulate", str(path), "--t-end", "0.5"])
+    finally:
+        path.unlink()
+    assert cli.exit_code == 0, cli.output
+    assert "warning: the initial velocities were off the velocity constraints" in cli.stderr

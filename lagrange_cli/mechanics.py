@@ -67,8 +67,11 @@ class Derivation:
 
     ``equations[i] = 0`` is the Euler–Lagrange equation of coordinate i (tidied, divided by
     common positive factors); ``mass_matrix * q̈ = forcing + constraint_jacobianᵀ λ`` holds
-    exactly; ``accelerations`` maps each coordinate to q̈ (multipliers eliminated), or is None
-    where M is singular or the explicit form was not asked for (see ``solve_status``).
+    exactly, A (``constraint_jacobian``) holding ∂f/∂q of the holonomic constraints, then
+    a = ∂g/∂q̇ of the velocity constraints, one row per multiplier, with A q̈ + b = 0
+    (``constraint_bias``); ``accelerations`` maps each coordinate to q̈ (multipliers
+    eliminated), or is None where M is singular or the explicit form was not asked for (see
+    ``solve_status``).
     ``timings`` lists CPU seconds per phase (for ``bench/``; not part of the result's value).
     """
 

@@ -2,7 +2,9 @@
 
 :func:`simulate` calls SciPy's ``solve_ivp`` (default DOP853, an explicit 8th-order method, at
 rtol 1e-11, atol 1e-12), samples the solution on a regular grid through the method's dense
-output and measures the energy drift (where T + U is conserved) and the constraint drift.
+output and measures the energy drift (where T + U is conserved), the constraint drift and the
+drift of each velocity constraint (initial velocities off them are refused, or projected when
+only rounded).
 :func:`write_result` writes CSV, JSON or NPZ by the file's extension (always atomically);
 :func:`plot` draws coordinates against time, phase portraits and particle paths with
 matplotlib's headless Agg backend.

@@ -5,8 +5,8 @@ description: >-
   on a horizontal plane and may lean. (x, y) is the contact point, psi the heading (yaw), theta
   the lean from the vertical and phi the spin about the disc's axis (body-fixed Z, X, Y
   rotations). No slip at the contact: x_dot = r phi_dot cos(psi), y_dot = r phi_dot sin(psi).
-  Checked against sympy.physics.mechanics' KanesMethod with dependent speeds; steady motions
-  include the upright disc rolling straight and the disc leaning on a circle.
+  Checked against sympy.physics.mechanics' KanesMethod with dependent speeds. Expected (Routh;
+  Neimark and Fufaev): rolling upright is stable exactly when phi_dot^2 > g/(3 r).
 coordinates: {x: {unit: m}, y: {unit: m}, psi: {unit: rad}, theta: {unit: rad}, phi: {unit: rad}}
 parameters:
   m: {value: 1.0, unit: kg, description: disc mass}

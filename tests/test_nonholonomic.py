@@ -610,3 +610,21 @@ def test_rounded_initial_velocities_are_projected_and_said_so() -> None:
         path.unlink()
     assert cli.exit_code == 0, cli.output
     assert "warning: the initial velocities were off the velocity constraints" in cli.stderr
+
+
+@pytest.mark.timeout(600)
+def test_upright_rolling_disc_is_stable_above_the_textbook_spin() -> None:
+    """Upright rolling of a thin uniform disc is stable iff φ̇² > g/(3r) (Routh; Neimark &
+    Fufaev ch. V): a lean of 1e-4 stays small at 1.1 times that spin, and grows at 0.9 times."""
+    d = _derive("rolling_disc_3d")
+    model = build_model(d, resolve_parameters(d.system))
+    critical = math.sqrt(9.81 / (3 * 0.2))
+    growth = {}
+    for factor in (1.1, 0.9):
+        spin = factor * critical
+        y0 = [0, 0, 0, 1e-4, 0, 0.2 * spin, 0, 0, 0, spin]  # (x, y, ψ, θ, φ) and rates
+        result = simulate(model, y0, t_end=6.0, dt=0.01)
+        growth[factor] = float(np.max(np.abs(result.y[:, 3]))) / 1e-4
+        assert max(result.velocity_constraint_drift) < 1e-8
+    assert growth[1.1] < 50
+    assert growth[0.9] > 1000

@@ -212,6 +212,7 @@ def page(
 
     from .codegen import build_program, emit_js, emit_js_function
     from .numeric import (
+        check_initial_velocities,
         conserved_of,
         needed_parameters,
         resolve_initial,
@@ -224,6 +225,7 @@ def page(
     system = derivation.system
     values = resolve_parameters(system, assignments, needed=needed_parameters(derivation))
     y0 = resolve_initial(system, initial)
+    y0, _ = check_initial_velocities(derivation, values, y0)  # rounding removed, else refused
     program = build_program(derivation, "js")
     rhs = emit_js(program, module_footer=False)
     coords = set(system.state.q)

@@ -16,7 +16,12 @@ M and forcing F of  M(q, t) q̈ = F(q, q̇, t) + Aᵀλ  directly, never calling
   the rotational energy of 3-D bodies) goes through the general rule with p = ∂L/∂q̇:
   M += ∂p/∂q̇,  F += ∂L/∂q − (∂p/∂q) q̇ − ∂p/∂t;
 - F −= ∂R/∂q̇ and F += Q;
-- constraints: A = ∂f/∂q, and f̈ = A q̈ + b = 0 gives the rows that eliminate λ.
+- constraints: A = ∂f/∂q, and f̈ = A q̈ + b = 0 gives the rows that eliminate λ;
+- velocity constraints g_k = a_k(q, t)·q̇ + b_k(q, t) = 0 (Lagrange–d'Alembert: their forces do
+  no virtual work, Neimark & Fufaev ch. III; Bloch §1.3) add the rows a_k = ∂g_k/∂q̇ to A, with
+  multipliers λ_{m+k} after the m holonomic ones, and ġ_k = a_k q̈ + b_k' = 0 with
+  b_k' = ∂g_k/∂t + (∂g_k/∂q) q̇ gives their rows of the elimination. Integrable ones (the
+  Frobenius condition ω∧dω = 0 of ω = a·dq + b dt) are accepted and noted.
 
 All of this algebra runs in the trigonometric-polynomial ring of :mod:`lagrange_cli.trigpoly`
 (exact, canonical, products of sines and cosines as sums), not on SymPy trees: SymPy only reads
@@ -49,6 +54,9 @@ from .trigpoly import Poly, Ring, add_into, constant, scale
 SOLVE_BUDGET = 12
 #: ``solve="auto"`` does not expand the determinant of more than this many unknowns (q̈ and λ).
 AUTO_MAX_UNKNOWNS = 5
+#: … not counting up to this many multipliers of velocity constraints, whose rows are sparse
+#: (a few first-order terms each): the 3-D rolling disc and a two-wheeled robot have 2 and 3.
+AUTO_VELOCITY_ROWS = 3
 #: A determinant or numerator with more terms than this is not laid out (``solve="always"``).
 EXPANSION_BUDGET = 40_000
 
@@ -59,8 +67,11 @@ class Derivation:
 
     ``equations[i] = 0`` is the Euler–Lagrange equation of coordinate i (tidied, divided by
     common positive factors); ``mass_matrix * q̈ = forcing + constraint_jacobianᵀ λ`` holds
-    exactly; ``accelerations`` maps each coordinate to q̈ (multipliers eliminated), or is None
-    where M is singular or the explicit form was not asked for (see ``solve_status``).
+    exactly, A (``constraint_jacobian``) holding ∂f/∂q of the holonomic constraints, then
+    a = ∂g/∂q̇ of the velocity constraints, one row per multiplier, with A q̈ + b = 0
+    (``constraint_bias``); ``accelerations`` maps each coordinate to q̈ (multipliers
+    eliminated), or is None where M is singular or the explicit form was not asked for (see
+    ``solve_status``).
     ``timings`` lists CPU seconds per phase (for ``bench/``; not part of the result's value).
     """
 
@@ -74,6 +85,9 @@ class Derivation:
     multipliers: tuple[sp.Symbol, ...] = ()
     constraint_jacobian: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix())
     constraint_bias: sp.ImmutableMatrix = field(default_factory=lambda: sp.ImmutableMatrix())
+    #: the velocity constraints a·q̇ + b (= 0) as derived; their rows of ``constraint_jacobian``
+    #: and ``constraint_bias`` follow the holonomic ones
+    velocity_constraints: tuple[sp.Expr, ...] = ()
     accelerations: dict[sp.Symbol, sp.Expr] | None = None
     solve_status: str = "solved"  # "solved", "singular", "skipped" or "not requested"
     notes: tuple[str, ...] = ()
@@ -116,7 +130,8 @@ def _components(system: System) -> list[tuple[sp.Expr, sp.Expr]]:
 def make_ring(system: System) -> Ring:
     """The polynomial ring of ``system``: its state symbols are the variables."""
     s = system.state
-    lambdas = [multiplier(j + 1) for j in range(len(system.constraints))]
+    count = len(system.constraints) + len(system.velocity_constraints)
+    lambdas = [multiplier(j + 1) for j in range(count)]
     return Ring(state=[s.time, *s.q, *s.qd, *s.qdd, *lambdas], angles=s.q)
 
 
@@ -253,7 +268,8 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         M, F, Tp = _form(ring, system)
         Up = ring.poly(system.potential)
         Lp = add_into_copy(Tp, Up, -1)
-        lambdas = tuple(multiplier(j + 1) for j in range(len(system.constraints)))
+        count = len(system.constraints) + len(system.velocity_constraints)
+        lambdas = tuple(multiplier(j + 1) for j in range(count))
         A: list[list[Poly]] = []
         b: list[Poly] = []
         for f in system.constraints:
@@ -264,6 +280,16 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
                 add_into(rate, ring.mul(a, ring.symbol(qd)))
             A.append(row)
             b.append(_at_rest(ring, s, rate))
+        for number, g in enumerate(system.velocity_constraints, 1):
+            gp = ring.poly(g)
+            row = [ring.diff(gp, qd) for qd in s.qd]
+            A.append(row)
+            b.append(_at_rest(ring, s, gp))  # dg/dt at q̈ = 0 (ȧ·q̇ + ḃ)
+            if _integrable(ring, s, row, ring.poly(g.xreplace({v: 0 for v in s.qd}))):
+                notes.append(
+                    f"velocity constraint {number} is integrable (a holonomic constraint in"
+                    " disguise): it could be written as a constraint on the coordinates"
+                )
 
     with timer("tidy"):
         M_expr = sp.ImmutableMatrix(n, n, [show(M[i][k]) for i in range(n) for k in range(n)])
@@ -271,6 +297,9 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         A_expr = sp.ImmutableMatrix(len(A), n, [show(a) for row in A for a in row])
         b_expr = sp.ImmutableMatrix(len(b), 1, [show(x) for x in b])
         kinetic, potential, lagrangian = show(Tp), show(Up), show(Lp)
+        velocity_constraints = tuple(
+            show(ring.poly(g)) if simplify else g for g in system.velocity_constraints
+        )
 
     with timer("equations"):
         equations = []
@@ -292,7 +321,8 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         status = "not requested"
     else:
         with timer("solve"):
-            solved = _cramer(ring, M, F, A, b, auto=solve == "auto")
+            sparse = min(len(system.velocity_constraints), AUTO_VELOCITY_ROWS)
+            solved = _cramer(ring, M, F, A, b, auto=solve == "auto", sparse_rows=sparse)
         if solved is None:
             status = "singular"
             notes.append(_singular_note(M_expr, A_expr, s.q))
@@ -321,6 +351,7 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
         multipliers=lambdas,
         constraint_jacobian=A_expr,
         constraint_bias=b_expr,
+        velocity_constraints=velocity_constraints,
         accelerations=accelerations,
         solve_status=status,
         notes=tuple(notes),
@@ -338,7 +369,13 @@ def _singular_note(M: sp.ImmutableMatrix, A: sp.ImmutableMatrix, q: tuple[sp.Sym
     names = null_coordinates(matrix, q)
     note = (
         "the mass matrix is singular: the accelerations are not determined by these"
-        " equations (a coordinate without inertia, or dependent coordinates)"
+        " equations ("
+        + (
+            "a coordinate without inertia, dependent coordinates, or constraints that"
+            " repeat one another)"
+            if A.rows
+            else "a coordinate without inertia, or dependent coordinates)"
+        )
     )
     if names:
         what = "the coordinate" if len(names) == 1 else "the coordinates"
@@ -346,6 +383,36 @@ def _singular_note(M: sp.ImmutableMatrix, A: sp.ImmutableMatrix, q: tuple[sp.Sym
     elif names == [] and A.rows:
         note += "; the constraints are not independent"
     return note
+
+
+def _integrable(ring: Ring, s: State, a: list[Poly], b: Poly) -> bool:
+    """Whether ω = a·dq + b dt satisfies Frobenius' ω∧dω = 0 on (q, t): then the velocity
+    constraint a·q̇ + b = 0 is h(q, t) = const for some h (locally), i.e. holonomic.
+
+    Each component of ω∧dω is a_i (∂_j a_k − ∂_k a_j) + a_j (∂_k a_i − ∂_i a_k)
+    + a_k (∂_i a_j − ∂_j a_i) over i < j < k; exact zero tests in the ring.
+    """
+    coefficients = [*a, b]
+    variables = [*s.q, s.time]
+    size = len(variables)
+    if size < 3:
+        return True  # every 1-form in two variables has an integrating factor
+
+    def curl(i: int, j: int) -> Poly:
+        return add_into_copy(
+            ring.diff(coefficients[j], variables[i]), ring.diff(coefficients[i], variables[j]), -1
+        )
+
+    for i in range(size):
+        for j in range(i + 1, size):
+            for k in range(j + 1, size):
+                total: Poly = {}
+                add_into(total, ring.mul(coefficients[i], curl(j, k)))
+                add_into(total, ring.mul(coefficients[j], curl(k, i)))
+                add_into(total, ring.mul(coefficients[k], curl(i, j)))
+                if total:
+                    return False
+    return True
 
 
 def add_into_copy(p: Poly, q: Poly, factor: int | Fraction = 1) -> Poly:
@@ -362,11 +429,13 @@ def _cramer(
     A: list[list[Poly]],
     b: list[Poly],
     auto: bool = False,
+    sparse_rows: int = 0,
 ) -> tuple[list[Poly], list[Poly]] | str | None:
     """q̈ = numerator/denominator from [[M, −Aᵀ], [A, 0]] [q̈; λ] = [F; −b] by Cramer's rule.
 
     None if the system is singular; a note (why not) if ``auto`` finds the system too large
-    (:data:`AUTO_MAX_UNKNOWNS`, :data:`SOLVE_BUDGET`) or an expansion exceeds
+    (:data:`AUTO_MAX_UNKNOWNS` beyond ``sparse_rows`` rows of velocity constraints,
+    :data:`SOLVE_BUDGET`) or an expansion exceeds
     :data:`EXPANSION_BUDGET`.
     """
     n, m = len(M), len(A)
@@ -387,7 +456,7 @@ def _cramer(
         "the system is large ({}): showing the mass-matrix form M q̈ = F;"
         " use --solve always for explicit accelerations"
     )
-    if auto and size > AUTO_MAX_UNKNOWNS:
+    if auto and size - sparse_rows > AUTO_MAX_UNKNOWNS:
         return large.format(f"{size} unknown accelerations and multipliers, coupled")
     minors = _Minors(ring, K)
     try:

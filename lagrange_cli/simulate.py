@@ -3,8 +3,9 @@
 :func:`simulate` calls SciPy's ``solve_ivp`` (default DOP853, an explicit 8th-order method, at
 rtol 1e-11, atol 1e-12), samples the solution on a regular grid through the method's dense
 output and measures the drift of each conserved quantity (the energy function h, whether or not
-it equals T + U, and each conserved momentum), the energy drift (only where T + U is that h) and
-the constraint drift.
+it equals T + U, and each conserved momentum), the energy drift (only where T + U is that h),
+the constraint drift and the drift of each velocity constraint (initial velocities off them
+are refused, or projected when only rounded).
 :func:`write_result` writes CSV, JSON or NPZ by the file's extension (always atomically);
 :func:`plot` draws coordinates against time, phase portraits and particle paths with
 matplotlib's headless Agg backend.
@@ -21,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from .errors import InputError, Location
-from .numeric import Model
+from .numeric import Model, check_initial_velocities
 
 DEFAULT_METHOD = "DOP853"
 DEFAULT_RTOL = 1e-11
@@ -48,6 +49,8 @@ class Result:
     #: conserved quantity (``h``, ``p_phi``) → its values (N,), and → its relative drift
     conserved: dict[str, Any] = field(default_factory=dict)
     conserved_drift: dict[str, float] = field(default_factory=dict)
+    #: max |a_k·q̇ + b_k| over the trajectory, one per velocity constraint
+    velocity_constraint_drift: tuple[float, ...] = ()
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -88,6 +91,9 @@ class Result:
             parts.append(f"relative drift of {name} {drift:.2e}")
         if self.constraint_drift is not None:
             parts.append(f"constraint drift {self.constraint_drift:.2e}")
+        if self.velocity_constraint_drift:
+            drifts = ", ".join(f"{x:.2e}" for x in self.velocity_constraint_drift)
+            parts.append(f"velocity constraint drift {drifts}")
         return "; ".join(parts)
 
 
@@ -134,6 +140,11 @@ def simulate(
                 f"the initial state violates a constraint by {worst:.3g}; the motion keeps"
                 " the violation (choose initial values that satisfy every constraint)"
             )
+    velocity = model.velocity_constraints
+    projected, note = check_initial_velocities(model.derivation, model.parameters, y0)
+    if note:
+        messages.append(note)
+        y0_array = np.asarray(projected, dtype=float)
     try:
         with np.errstate(all="ignore"):
             solution = solve_ivp(
@@ -175,6 +186,9 @@ def simulate(
     constraint_drift = None
     if model.derivation.system.constraints:
         constraint_drift = float(np.max(np.abs(model.constraints(grid, y))))
+    velocity_drift: tuple[float, ...] = ()
+    if velocity is not None and model.derivation.velocity_constraints:
+        velocity_drift = tuple(float(x) for x in np.max(np.abs(velocity(grid, y)), axis=1))
     return Result(
         model=model,
         t=grid,
@@ -190,6 +204,7 @@ def simulate(
         messages=tuple(messages),
         conserved=conserved,
         conserved_drift=conserved_drift,
+        velocity_constraint_drift=velocity_drift,
     )
 
 
@@ -259,6 +274,7 @@ def to_json(result: Result) -> str:
         "constraint_drift": result.constraint_drift,
         "conserved_drift": result.conserved_drift,
         "conserved_columns": result.conserved_columns,
+        "velocity_constraint_drift": list(result.velocity_constraint_drift),
         "units": column_units(result),
     }
     return json.dumps(data, allow_nan=False) + "\n"

@@ -94,6 +94,8 @@ CASES = [
     ("damped_driven_oscillator", "auto"),
     ("clashing", "auto"),
     ("clashing", "never"),
+    ("chaplygin_sled", "auto"),  # velocity constraints: explicit, and solved at each call
+    ("differential_drive_robot", "never"),
 ]
 
 
@@ -245,7 +247,16 @@ def test_js_output_runs_under_node(name: str, solve: str, tmp_path: Path) -> Non
 
 
 OCTAVE_CASES = [
-    c for c in CASES if c[0] in ("elastic_pendulum", "cartesian_pendulum", "clashing", "physicist")
+    c
+    for c in CASES
+    if c[0]
+    in (
+        "elastic_pendulum",
+        "cartesian_pendulum",
+        "clashing",
+        "physicist",
+        "differential_drive_robot",
+    )
 ]
 
 

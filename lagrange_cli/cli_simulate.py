@@ -82,6 +82,14 @@ def _derive(file: str, solve: str) -> Derivation:
 @click.option("--rtol", type=float, default=1e-11, show_default=True, help="Relative tolerance.")
 @click.option("--atol", type=float, default=1e-12, show_default=True, help="Absolute tolerance.")
 @_SOLVE
+@click.option(
+    "--backend",
+    type=click.Choice(["auto", "c", "numpy"]),
+    default="auto",
+    show_default=True,
+    help="Right-hand side compiled from the generated C (cached; 'auto' falls back to NumPy,"
+    " with a note, where there is no C compiler) or generated Python with NumPy.",
+)
 @_OUTPUT
 @click.option(
     "--plot",
@@ -103,6 +111,7 @@ def simulate(
     rtol: float,
     atol: float,
     solve: str,
+    backend: str,
     output: str | None,
     plot_path: str | None,
 ) -> None:
@@ -129,9 +138,11 @@ def simulate(
         system, assignments, needed=numeric.needed_parameters(derivation)
     )
     y0 = numeric.resolve_initial(system, initial)
-    model = numeric.build_model(derivation, values)
-    result = sim.simulate(model, y0, t_end, dt, method=method, rtol=rtol, atol=atol)
+    model = numeric.build_model(derivation, values, backend=backend)
     where = "<stdin>" if file == "-" else file
+    for note in model.notes:
+        warn(where, note)
+    result = sim.simulate(model, y0, t_end, dt, method=method, rtol=rtol, atol=atol)
     for message in result.messages:
         warn(where, message)
     text = sim.write_result(result, output)

@@ -164,14 +164,38 @@ class Model:
     positions: Callable[[Any, Any], list[Any]]
     conserves_energy: bool
     source: str
+    #: "numpy" or "c"; ``library`` is the loaded :class:`~lagrange_cli.compiled.Library` for "c"
+    backend: str = "numpy"
+    library: Any = None
+    #: what the caller should tell the user (why the compiled backend is not used)
+    notes: tuple[str, ...] = ()
 
     @property
     def n(self) -> int:
         return len(self.names) // 2
 
 
-def build_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
-    """Fast numerical functions of ``derivation`` at the parameter values ``parameters``."""
+def build_model(
+    derivation: Derivation, parameters: dict[str, float], backend: str = "numpy"
+) -> Model:
+    """Fast numerical functions of ``derivation`` at the parameter values ``parameters``.
+
+    ``backend`` "c" compiles the generated C (:mod:`lagrange_cli.compiled`; an error where
+    there is no C compiler), "auto" does so where a compiler is found and otherwise notes why
+    not and uses "numpy", the generated Python.
+    """
+    notes: tuple[str, ...] = ()
+    if backend in ("auto", "c"):
+        from .compiled import Unavailable
+
+        try:
+            return _compiled_model(derivation, parameters)
+        except Unavailable as error:
+            if backend == "c":
+                raise InputError(Location("--backend c"), str(error)) from None
+            notes = (f"{error}: simulating with NumPy (--backend numpy to choose it)",)
+    elif backend != "numpy":
+        raise ValueError(f"unknown backend {backend!r}")
     from .codegen import build_program, emit_python
 
     system = derivation.system
@@ -212,6 +236,43 @@ def build_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
         positions=positions,
         conserves_energy=conserves_energy(derivation),
         source=source,
+        notes=notes,
+    )
+
+
+def _compiled_model(derivation: Derivation, parameters: dict[str, float]) -> Model:
+    """The model of the compiled backend: right-hand side, energy and constraints in C."""
+    from .compiled import load
+
+    library = load(derivation, parameters)
+    system = derivation.system
+    s = system.state
+    args = (s.time, *s.q, *s.qd)
+    values = {p.symbol: parameters[p.name] for p in system.parameters if p.name in parameters}
+    position_fns: list[Callable[[Any, Any], Any]] = []
+
+    def positions(t: Any, Y: Any) -> list[Any]:
+        import numpy as np
+
+        if not position_fns:  # only plots need them: built on first use
+            position_fns.extend(_vectorized(list(b.position), args, values) for b in system.bodies)
+        return [np.stack(f(t, Y), axis=-1) for f in position_fns]
+
+    return Model(
+        derivation=derivation,
+        parameters=dict(parameters),
+        names=tuple(q.name for q in (*s.q, *s.qd)),
+        mode="explicit" if derivation.accelerations is not None else "solve",
+        rhs=library.rhs,
+        energy=library.energy,
+        constraints=library.constraints,
+        positions=positions,
+        conserves_energy=conserves_energy(derivation),
+        source=library.path.with_suffix(".c").read_text(encoding="utf-8")
+        if library.path.with_suffix(".c").exists()
+        else "",
+        backend="c",
+        library=library,
     )
 
 

@@ -101,7 +101,6 @@ def simulate(
 ) -> Result:
     """Integrate ``model`` from ``y0`` at t = 0 to ``t_end``, sampled every ``dt``."""
     import numpy as np
-    from scipy.integrate import solve_ivp
 
     grid = time_grid(t_end, dt)
     y0_array = np.asarray(y0, dtype=float)
@@ -114,34 +113,7 @@ def simulate(
                 f"the initial state violates a constraint by {worst:.3g}; the motion keeps"
                 " the violation (choose initial values that satisfy every constraint)"
             )
-    try:
-        with np.errstate(all="ignore"):
-            solution = solve_ivp(
-                model.rhs,
-                (0.0, float(grid[-1])),
-                y0_array,
-                method=method,
-                rtol=rtol,
-                atol=atol,
-                dense_output=True,
-            )
-    except np.linalg.LinAlgError:
-        raise InputError(
-            Location(_system_file(model)),
-            "the mass matrix became singular during the simulation",
-        ) from None
-    except (ZeroDivisionError, OverflowError, ValueError) as error:
-        raise InputError(
-            Location(_system_file(model)),
-            f"the right-hand side could not be evaluated ({error}): the motion reached a"
-            " singular state",
-        ) from None
-    if solution.status != 0:
-        raise InputError(
-            Location(_system_file(model)),
-            f"the integration stopped at t = {solution.t[-1]:g}: {solution.message}",
-        )
-    y = solution.sol(grid).T
+    y, steps, evaluations = _integrate(model, y0_array, grid, method, rtol, atol)
     y[0] = y0_array
     energy = model.energy(grid, y)
     energy_drift = None
@@ -158,8 +130,8 @@ def simulate(
         t=grid,
         y=y,
         energy=energy,
-        steps=len(solution.t) - 1,
-        evaluations=int(solution.nfev),
+        steps=steps,
+        evaluations=evaluations,
         method=method,
         rtol=rtol,
         atol=atol,
@@ -167,6 +139,58 @@ def simulate(
         constraint_drift=constraint_drift,
         messages=tuple(messages),
     )
+
+
+def _integrate(
+    model: Model, y0: Any, grid: Any, method: str, rtol: float, atol: float
+) -> tuple[Any, int, int]:
+    """The states at the times ``grid``, the steps taken and the right-hand-side evaluations.
+
+    DOP853 on the compiled backend runs in C (:mod:`lagrange_cli.dop853`, SciPy's method step
+    for step); everything else calls SciPy's ``solve_ivp`` with ``model.rhs``.
+    """
+    import numpy as np
+
+    from .compiled import SingularMatrix, StepTooSmall
+
+    where = Location(_system_file(model))
+    singular = "the mass matrix became singular during the simulation"
+    if model.library is not None and method == "DOP853":
+        try:
+            with np.errstate(all="ignore"):
+                return model.library.integrate(y0, grid, rtol, atol)  # type: ignore[no-any-return]
+        except SingularMatrix:
+            raise InputError(where, singular) from None
+        except StepTooSmall as error:
+            raise InputError(
+                where, f"the integration stopped at t = {error.t:g}: {error}"
+            ) from None
+    from scipy.integrate import solve_ivp
+
+    try:
+        with np.errstate(all="ignore"):
+            solution = solve_ivp(
+                model.rhs,
+                (0.0, float(grid[-1])),
+                y0,
+                method=method,
+                rtol=rtol,
+                atol=atol,
+                dense_output=True,
+            )
+    except (np.linalg.LinAlgError, SingularMatrix):
+        raise InputError(where, singular) from None
+    except (ZeroDivisionError, OverflowError, ValueError) as error:
+        raise InputError(
+            where,
+            f"the right-hand side could not be evaluated ({error}): the motion reached a"
+            " singular state",
+        ) from None
+    if solution.status != 0:
+        raise InputError(
+            where, f"the integration stopped at t = {solution.t[-1]:g}: {solution.message}"
+        )
+    return solution.sol(grid).T, len(solution.t) - 1, int(solution.nfev)
 
 
 def _system_file(model: Model) -> str:

@@ -17,3 +17,16 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 @pytest.fixture
 def update_goldens(request: pytest.FixtureRequest) -> bool:
     return bool(request.config.getoption("--update-goldens"))
+
+
+@pytest.fixture(autouse=True)
+def _compiled_cache(
+    tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Compiled libraries of the simulate backend go to one cache per test session, not ~/.cache
+    (a test that sets LAGRANGE_CACHE_DIR itself overrides this)."""
+    import os
+
+    if "LAGRANGE_CACHE_DIR" not in os.environ:
+        shared = tmp_path_factory.getbasetemp() / "lagrange-cache"
+        monkeypatch.setenv("LAGRANGE_CACHE_DIR", str(shared))

@@ -153,8 +153,11 @@ def latex_expr(expr: sp.Expr) -> str:
 
 
 def json_expr(expr: sp.Expr) -> str:
-    """SymPy syntax that ``sympy.parse_expr`` reads back (no ``^``)."""
-    return str(sp.sstr(expr, order=None))
+    """SymPy syntax that ``sympy.parse_expr`` reads back (no ``^``): ``sympy.sstr(expr,
+    order=None)``, printed by :func:`lagrange_cli.fastprint.sstr` (the same text, faster)."""
+    from .fastprint import sstr
+
+    return sstr(expr)
 
 
 def _flat_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> list[sp.Expr]:

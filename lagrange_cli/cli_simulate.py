@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import click
 
@@ -56,14 +56,22 @@ def _derive(file: str, solve: str) -> Derivation:
 
     derivation = derive(load_system(file), solve=solve)
     where = "<stdin>" if file == "-" else file
+    for note in _notes(derivation):
+        warn(where, note)
+    return derivation
+
+
+def _notes(derivation: Derivation) -> list[str]:
+    """The derivation's notes as the numerical commands print them."""
+    out = []
     for note in derivation.notes:
         if derivation.solve_status == "skipped":
             note = (
                 "the system is large: solving M q̈ = F numerically at each step"
                 " (--solve always for explicit accelerations)"
             )
-        warn(where, note)
-    return derivation
+        out.append(note)
+    return out
 
 
 @click.command(epilog=EXIT_CODES_HELP)
@@ -121,7 +129,6 @@ def simulate(
     Parameters and initial state come from the file; missing velocities are 0. A summary
     (steps, energy drift, constraint drift) goes to stderr.
     """
-    from . import numeric
     from . import simulate as sim
 
     for name, value in (("--rtol", rtol), ("--atol", atol)):
@@ -132,16 +139,33 @@ def simulate(
 
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
             raise InputError(Location("--plot"), "no display to show a window: give a file")
-    derivation = _derive(file, solve)
-    system = derivation.system
-    values = numeric.resolve_parameters(
-        system, assignments, needed=numeric.needed_parameters(derivation)
-    )
-    y0 = numeric.resolve_initial(system, initial)
-    model = numeric.build_model(derivation, values, backend=backend)
     where = "<stdin>" if file == "-" else file
-    for note in model.notes:
-        warn(where, note)
+    recalled = None
+    if backend != "numpy" and plot_path is None:  # a file simulated before: no SymPy at all
+        from .simcache import recall
+
+        recalled = recall(file, solve, assignments, initial)
+    if recalled is not None:
+        for note in recalled.warnings:
+            warn(where, note)
+        model: Any = recalled.model
+        y0 = recalled.y0
+    else:
+        from . import numeric
+
+        derivation = _derive(file, solve)
+        system = derivation.system
+        values = numeric.resolve_parameters(
+            system, assignments, needed=numeric.needed_parameters(derivation)
+        )
+        y0 = numeric.resolve_initial(system, initial)
+        model = numeric.build_model(derivation, values, backend=backend)
+        for note in model.notes:
+            warn(where, note)
+        if model.library is not None:
+            from .simcache import remember
+
+            remember(derivation, solve, model.library, _notes(derivation))
     result = sim.simulate(model, y0, t_end, dt, method=method, rtol=rtol, atol=atol)
     for message in result.messages:
         warn(where, message)

@@ -212,7 +212,9 @@ def load(derivation: Derivation, parameters: dict[str, float]) -> Library:
                 temporary = Path(scratch) / f"{key}.so"
                 _build(source, command, temporary)
                 handle = ctypes.CDLL(str(temporary))
-    return Library(derivation, parameters, handle, target)
+    system = derivation.system
+    names = [p.name for p in system.parameters]
+    return Library(handle, target, 2 * system.state.n, names, len(system.constraints), parameters)
 
 
 class Library:
@@ -223,16 +225,15 @@ class Library:
     :class:`~lagrange_cli.numeric.Model`'s.
     """
 
-    def __init__(self, derivation: Derivation, parameters: dict[str, float], handle: Any,
-                 path: Path):  # fmt: skip
+    def __init__(self, handle: Any, path: Path, size: int, parameter_names: Sequence[str],
+                 constraint_count: int, parameters: dict[str, float]):  # fmt: skip
         import numpy as np
 
-        system = derivation.system
         self.path = path
-        self.size = 2 * system.state.n
-        self.constraint_count = len(system.constraints)
+        self.size = size
+        self.constraint_count = constraint_count
         self.params = np.array(
-            [parameters.get(p.name, np.nan) for p in system.parameters] or [0.0], dtype=float
+            [parameters.get(name, np.nan) for name in parameter_names] or [0.0], dtype=float
         )
         self._handle = handle
         void = ctypes.c_void_p

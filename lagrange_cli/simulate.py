@@ -16,10 +16,12 @@ import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .errors import InputError, Location
-from .numeric import Model
+
+if TYPE_CHECKING:
+    from .numeric import Model
 
 DEFAULT_METHOD = "DOP853"
 DEFAULT_RTOL = 1e-11

@@ -254,3 +254,114 @@ def test_cli_backend_c_without_a_compiler_is_exit_2(monkeypatch: pytest.MonkeyPa
         " (--backend numpy to choose it)"
     )
     assert result.stdout.startswith("t [s],theta [rad],theta_dot [rad/s],energy [J]\n")
+
+
+# -- a second run of the same file: recalled without deriving (lagrange_cli.simcache) ----------
+def _simulate(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(main, ["simulate", *args])
+    return result.exit_code, result.stdout, result.stderr
+
+
+@pytest.fixture
+def counted(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> list[str]:
+    """A fresh cache, and the list of files the simulate command derived."""
+    from lagrange_cli import cli_simulate
+
+    monkeypatch.setenv("LAGRANGE_CACHE_DIR", str(tmp_path / "cache"))
+    calls: list[str] = []
+    real = cli_simulate._derive
+
+    def derive_counted(file: str, solve: str) -> Derivation:
+        calls.append(file)
+        return real(file, solve)
+
+    monkeypatch.setattr(cli_simulate, "_derive", derive_counted)
+    return calls
+
+
+@needs_cc
+def test_a_second_run_recalls_the_model_and_writes_the_same_bytes(
+    counted: list[str], tmp_path: Path
+) -> None:
+    path = tmp_path / "chain_4.yaml"
+    path.write_text(families.chain(4))
+    first = _simulate(str(path), "--t-end", "2")
+    second = _simulate(str(path), "--t-end", "2")
+    assert counted == [str(path)]  # derived once
+    assert first[0] == second[0] == 0
+    assert first[1] == second[1]  # the CSV, byte for byte
+    assert first[2] == second[2]  # the warning about the mass-matrix form, and the summary
+    assert first[2].startswith(f"{path}: warning: the system is large")
+    # plain-number overrides are recalled too, and give what a derivation gives
+    recalled = _simulate(str(path), "--t-end", "1", "--set", "g=1.62", "--initial", "theta_1=-0.2")
+    assert counted == [str(path)]
+    derived = _simulate(str(path), "--t-end", "1", "--set", "g=1.62", "--initial", "theta_1=-0.2",
+                        "--backend", "numpy")  # fmt: skip
+    assert counted == [str(path)] * 2
+    a = np.loadtxt(recalled[1].splitlines()[1:], delimiter=",")
+    b = np.loadtxt(derived[1].splitlines()[1:], delimiter=",")
+    assert a[0, 1] == -0.2
+    np.testing.assert_allclose(a, b, rtol=1e-8, atol=1e-10)
+
+
+@needs_cc
+@pytest.mark.parametrize(
+    ("extra", "code", "message"),
+    [
+        (["--set", "g=4*pi^2"], 0, ""),  # an expression: the safe parser reads it
+        (["--set", "k=1"], 2, "--set k=1: error: 'k' is not a parameter"),
+        (["--set", "m_1=-1"], 2, "--set m_1=-1: error: parameter 'm_1' is positive"),
+        (["--initial", "theta_9=1"], 2, "--initial theta_9=1: error: 'theta_9' is not a"),
+        (["--solve", "never"], 0, ""),  # another form: another record
+    ],
+)
+def test_anything_but_the_plain_case_derives(
+    counted: list[str], tmp_path: Path, extra: list[str], code: int, message: str
+) -> None:
+    path = tmp_path / "chain_2.yaml"
+    path.write_text(families.chain(2))
+    assert _simulate(str(path), "--t-end", "0.5")[0] == 0
+    result = _simulate(str(path), "--t-end", "0.5", *extra)
+    assert counted == [str(path)] * 2
+    assert result[0] == code
+    assert message in result[2]
+
+
+@needs_cc
+def test_an_edited_file_is_derived_again(counted: list[str], tmp_path: Path) -> None:
+    path = tmp_path / "chain_2.yaml"
+    path.write_text(families.chain(2))
+    first = _simulate(str(path), "--t-end", "0.5")
+    path.write_text(families.chain(2).replace("g: 9.81", "g: 1.62"))
+    second = _simulate(str(path), "--t-end", "0.5")
+    assert counted == [str(path)] * 2
+    assert first[1] != second[1]
+
+
+@needs_cc
+def test_a_recalled_run_imports_no_sympy(tmp_path: Path) -> None:
+    import os
+    import subprocess
+    import sys
+
+    path = tmp_path / "pendulum.yaml"
+    path.write_text((SYSTEMS / "simple_pendulum.yaml").read_text())
+    script = (
+        "import sys\n"
+        "from lagrange_cli.cli import main\n"
+        "try:\n"
+        "    main(['simulate', sys.argv[1], '--t-end', '1', '-o', sys.argv[2]])\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "print('sympy' in sys.modules)\n"
+    )
+    env = {**os.environ, "LAGRANGE_CACHE_DIR": str(tmp_path / "cache"),
+           "PYTHONPATH": str(ROOT)}  # fmt: skip
+    runs = []
+    for i in range(2):
+        out = tmp_path / f"run{i}.csv"
+        done = subprocess.run([sys.executable, "-c", script, str(path), str(out)], env=env,
+                              capture_output=True, text=True, timeout=300, check=True)  # fmt: skip
+        runs.append(done.stdout.strip().splitlines()[-1])
+    assert runs == ["True", "False"]
+    assert (tmp_path / "run0.csv").read_bytes() == (tmp_path / "run1.csv").read_bytes()

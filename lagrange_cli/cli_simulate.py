@@ -140,17 +140,26 @@ def simulate(
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
             raise InputError(Location("--plot"), "no display to show a window: give a file")
     where = "<stdin>" if file == "-" else file
-    recalled = None
+    result = None
     if backend != "numpy" and plot_path is None:  # a file simulated before: no SymPy at all
         from .simcache import recall
 
         recalled = recall(file, solve, assignments, initial)
-    if recalled is not None:
-        for note in recalled.warnings:
-            warn(where, note)
-        model: Any = recalled.model
-        y0 = recalled.y0
-    else:
+        if recalled is not None:
+            fast: Any = recalled.model  # the attributes of a Model that simulating reads
+            try:
+                result = sim.simulate(fast, recalled.y0, t_end, dt, method=method, rtol=rtol,
+                                      atol=atol)  # fmt: skip
+            except (AttributeError, NotImplementedError):  # it needs what only a derivation has
+                result = None
+            except InputError:
+                for note in recalled.warnings:
+                    warn(where, note)
+                raise
+            else:
+                for note in recalled.warnings:
+                    warn(where, note)
+    if result is None:
         from . import numeric
 
         derivation = _derive(file, solve)
@@ -166,7 +175,7 @@ def simulate(
             from .simcache import remember
 
             remember(derivation, solve, model.library, _notes(derivation))
-    result = sim.simulate(model, y0, t_end, dt, method=method, rtol=rtol, atol=atol)
+        result = sim.simulate(model, y0, t_end, dt, method=method, rtol=rtol, atol=atol)
     for message in result.messages:
         warn(where, message)
     text = sim.write_result(result, output)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -365,3 +366,25 @@ def test_a_recalled_run_imports_no_sympy(tmp_path: Path) -> None:
         runs.append(done.stdout.strip().splitlines()[-1])
     assert runs == ["True", "False"]
     assert (tmp_path / "run0.csv").read_bytes() == (tmp_path / "run1.csv").read_bytes()
+
+
+@needs_cc
+def test_a_recalled_model_that_falls_short_derives(
+    counted: list[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from lagrange_cli import simulate as sim
+
+    path = tmp_path / "chain_2.yaml"
+    path.write_text(families.chain(2))
+    first = _simulate(str(path), "--t-end", "0.5")
+    real = sim.simulate
+
+    def needs_a_derivation(model: Any, *args: Any, **kwargs: Any) -> Any:
+        if not isinstance(model, numeric.Model):
+            raise AttributeError("'_System' object has no attribute 'bodies'")
+        return real(model, *args, **kwargs)
+
+    monkeypatch.setattr(sim, "simulate", needs_a_derivation)
+    second = _simulate(str(path), "--t-end", "0.5")
+    assert counted == [str(path)] * 2
+    assert first == second

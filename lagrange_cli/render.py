@@ -166,14 +166,12 @@ class _UprightE(LatexPrinter):  # type: ignore[misc]
         return str(self._do_exponent(f"\\mathrm{{e}}^{{{self._print(expr.args[0])}}}", exp))
 
 
-class _JsonPrinter(StrPrinter):  # type: ignore[misc]
-    def _print_Exp1(self, expr: sp.Expr) -> str:
-        return "exp(1)"  # Euler's number: 'E' is a user's name like any other
-
-
 def json_expr(expr: sp.Expr) -> str:
-    """SymPy syntax that ``sympy.parse_expr`` reads back (no ``^``)."""
-    return str(_JsonPrinter({"order": None}).doprint(expr))
+    """SymPy syntax that ``sympy.parse_expr`` reads back (no ``^``; Euler's number as ``exp(1)``),
+    printed by :func:`lagrange_cli.fastprint.sstr` (``sympy.sstr(expr, order=None)``, faster)."""
+    from .fastprint import sstr
+
+    return sstr(expr)
 
 
 def _flat_terms(expr: sp.Expr, leading: tuple[sp.Symbol, ...] = ()) -> list[sp.Expr]:

@@ -2,15 +2,22 @@
 # Set up everything the test suite needs on a fresh Debian machine, then run it.
 #   scripts/test.sh            # the whole suite (what .ci/run runs)
 #   scripts/test.sh -k latex   # extra arguments go to pytest
+# Python packages go into the active virtual environment, or into .venv (created here) when none
+# is active: a distribution's own python3 refuses 'pip install' outside one (PEP 668).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Debian packages the tests use: a LaTeX engine (pdflatex), a browser for the animation page,
-# Octave for generated MATLAB/Octave code. Installed only where missing.
+# Octave for generated MATLAB/Octave code, and venv support for python3 (Debian ships it apart).
+# Installed only where missing.
 packages=()
 command -v pdflatex >/dev/null 2>&1 || packages+=(texlive-latex-base)
 command -v chromium >/dev/null 2>&1 || packages+=(chromium)
 command -v octave-cli >/dev/null 2>&1 || packages+=(octave)
+if [ -z "${VIRTUAL_ENV:-}${CONDA_PREFIX:-}" ] && [ ! -x .venv/bin/python ] \
+  && ! python3 -c 'import ensurepip, venv' >/dev/null 2>&1; then
+  packages+=(python3-venv python3-pip)
+fi
 if ((${#packages[@]})); then
   sudo=""
   if [ "$(id -u)" != 0 ]; then sudo="sudo"; fi
@@ -20,5 +27,18 @@ if ((${#packages[@]})); then
     "${packages[@]}" >/dev/null
 fi
 
-python3 -m pip install --quiet --disable-pip-version-check -e '.[test]'
-exec python3 -m pytest -n 2 "$@"
+# The Python that runs the suite: the active virtual environment's, or .venv's.
+if [ -n "${VIRTUAL_ENV:-}" ]; then
+  python="$VIRTUAL_ENV/bin/python"
+elif [ -n "${CONDA_PREFIX:-}" ]; then
+  python="$CONDA_PREFIX/bin/python"
+else
+  if [ ! -x .venv/bin/python ]; then
+    echo "scripts/test.sh: creating .venv (no virtual environment is active)" >&2
+    python3 -m venv .venv
+  fi
+  python=.venv/bin/python
+fi
+
+"$python" -m pip install --quiet --disable-pip-version-check -e '.[test]'
+exec "$python" -m pytest -n 2 "$@"

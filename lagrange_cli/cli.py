@@ -94,6 +94,7 @@ LAZY_COMMANDS: dict[str, str] = {
     "codegen": "lagrange_cli.cli_simulate:codegen",
     "animate": "lagrange_cli.cli_simulate:animate",
     "modes": "lagrange_cli.cli_modes:modes",
+    "schema": "lagrange_cli.cli_tools:schema",
 }
 
 

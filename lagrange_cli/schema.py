@@ -26,6 +26,7 @@ class Key:
     required: bool = False
     default: str = ""
     doc: str = ""
+    choices: tuple[str, ...] = ()  # the only values allowed (letter case aside), when listed
 
 
 KEYS: tuple[Key, ...] = (
@@ -138,9 +139,20 @@ RIGID_BODY_KEYS: tuple[Key, ...] = (
     ),
 )
 
+#: The rotation sequences ``orientation: {sequence}`` allows: six proper Euler, six Tait–Bryan.
+ROTATION_SEQUENCES: tuple[str, ...] = (
+    "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+)  # fmt: skip
+
 #: Keys of a 3-D body's ``orientation`` (issue 8): {sequence, angles} or {matrix}.
 ORIENTATION_KEYS: tuple[Key, ...] = (
-    Key("sequence", "text", doc="Euler or Tait–Bryan axes, e.g. ZXZ or ZYX: body-fixed rotations"),
+    Key(
+        "sequence",
+        "text",
+        doc="Euler or Tait–Bryan axes, e.g. ZXZ or ZYX: body-fixed rotations",
+        choices=ROTATION_SEQUENCES,
+    ),
     Key("angles", "list of 3 expressions", doc="the three rotation angles, in sequence order"),
     Key(
         "matrix",

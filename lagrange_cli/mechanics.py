@@ -34,6 +34,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
@@ -42,6 +43,9 @@ from .model import System
 from .simplification import Budget, equation, quotient, readable
 from .symbols import State, multiplier
 from .trigpoly import Poly, Ring, add_into, constant, scale
+
+if TYPE_CHECKING:
+    from .interop import MechanicsForm
 
 #: ``solve="auto"`` keeps the mass-matrix form when the determinant of [[M, −Aᵀ], [A, 0]] has
 #: more terms than this. The planar 3-link chain's has 7, the 4-link chain's 18 (and its explicit
@@ -92,6 +96,12 @@ class Derivation:
         if self.multipliers:
             r -= self.constraint_jacobian.T * sp.Matrix(self.multipliers)
         return tuple(r)
+
+    def to_sympy(self) -> MechanicsForm:
+        """The equations in ``dynamicsymbols`` q(t), for ``sympy.physics.mechanics`` and PyDy."""
+        from .interop import to_sympy
+
+        return to_sympy(self)
 
 
 def kinetic_energy(system: System) -> sp.Expr:

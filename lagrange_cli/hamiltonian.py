@@ -26,6 +26,7 @@ from typing import Any
 
 import sympy as sp
 
+from .display import Displayable
 from .mechanics import Derivation
 from .simplification import expand, ops, tidy, tidy_ratio
 
@@ -44,7 +45,7 @@ def momentum_symbol(q: sp.Symbol) -> sp.Symbol:
 
 
 @dataclass(frozen=True)
-class Hamiltonian:
+class Hamiltonian(Displayable):
     """Momenta, and where the Legendre transform exists, H and Hamilton's equations."""
 
     derivation: Derivation

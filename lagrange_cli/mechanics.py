@@ -39,6 +39,7 @@ from typing import TYPE_CHECKING
 import sympy as sp
 
 from . import rigid3d
+from .display import Displayable
 from .model import System
 from .simplification import Budget, equation, quotient, readable
 from .symbols import State, multiplier
@@ -58,7 +59,7 @@ EXPANSION_BUDGET = 40_000
 
 
 @dataclass(frozen=True)
-class Derivation:
+class Derivation(Displayable):
     """Everything derived from a system; immutable.
 
     ``equations[i] = 0`` is the Euler–Lagrange equation of coordinate i (tidied, divided by

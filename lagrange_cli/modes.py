@@ -27,6 +27,7 @@ from typing import Any
 
 import sympy as sp
 
+from .display import Displayable
 from .errors import InputError, Location
 from .mechanics import Derivation
 from .simplification import ops, tidy, tidy_ratio
@@ -99,7 +100,7 @@ class Mode:
 
 
 @dataclass(frozen=True)
-class Analysis:
+class Analysis(Displayable):
     """Equilibria of a derivation, and the linearization and normal modes about one of them."""
 
     derivation: Derivation

@@ -171,8 +171,42 @@ def display_name(file: str) -> str:
     return "<stdin>" if file == "-" else file
 
 
+def _complete_example(ctx: click.Context, param: click.Parameter, incomplete: str) -> list[str]:
+    from .examples import names
+
+    return [name for name in names() if name.startswith(incomplete)]
+
+
+def example_option(command: F) -> F:
+    """``--example NAME``: a worked example shipped with the package, instead of FILE."""
+    return click.option(
+        "--example",
+        metavar="NAME",
+        default=None,
+        shell_complete=_complete_example,
+        help="Use the shipped example NAME instead of FILE (an unknown NAME lists them).",
+    )(command)
+
+
+def load_file_or_example(file: str | None, example: str | None) -> tuple[Any, str]:
+    """The system of FILE or of ``--example NAME``, and how messages name it."""
+    from .model import load_system, parse_system
+
+    if example is not None:
+        if file is not None:
+            raise click.UsageError("give FILE or --example NAME, not both")
+        from .examples import example_text
+
+        text = example_text(example)
+        return parse_system(text, f"{example}.yaml", default_name=example), f"{example}.yaml"
+    if file is None:
+        raise click.UsageError("missing argument FILE (or --example NAME)")
+    return load_system(file), display_name(file)
+
+
 @main.command(epilog=EXIT_CODES_HELP)
-@click.argument("file", type=click.Path(dir_okay=False, allow_dash=True))
+@click.argument("file", type=click.Path(dir_okay=False, allow_dash=True), required=False)
+@example_option
 @output_options
 @click.option(
     "--solve",
@@ -205,7 +239,7 @@ def display_name(file: str) -> str:
 )
 @report_errors
 def derive(
-    file: str,
+    file: str | None,
     fmt: str | None,
     as_latex: bool,
     standalone: bool,
@@ -215,10 +249,12 @@ def derive(
     steps: bool = False,
     hamiltonian: bool = False,
     form: str = "accelerations",
+    example: str | None = None,
 ) -> None:
     """Derive the Lagrangian, Euler–Lagrange equations and accelerations of FILE.
 
-    FILE is a system file (YAML), or - for standard input.
+    FILE is a system file (YAML), or - for standard input; or, with --example NAME, one of the
+    worked examples shipped with the package (lagrange derive --example elastic_pendulum).
     """
     fmt = output_format(fmt, as_latex, standalone)
     if form == "mass-matrix":  # issue 5: M q̈ = F instead of the solved accelerations
@@ -227,15 +263,13 @@ def derive(
         solve = "never"
 
     from .mechanics import derive as derive_system
-    from .model import load_system
 
-    system = load_system(file)
+    system, where = load_file_or_example(file, example)
     from .units import enforce_units  # the dimensional check (issue 7), when units are declared
 
     for diagnostic in enforce_units(system, strict_units):
         click.echo(str(diagnostic), err=True)
     derivation = derive_system(system, solve=solve)
-    where = display_name(file)
     for note in derivation.notes:
         warn(where, note)
     from .document import document

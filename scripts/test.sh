@@ -40,5 +40,5 @@ else
   python=.venv/bin/python
 fi
 
-"$python" -m pip install --quiet --disable-pip-version-check -e '.[test]'
+"$python" -m pip install --quiet --disable-pip-version-check -e '.[test,docs]'
 exec "$python" -m pytest -n 2 "$@"

@@ -17,3 +17,10 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 @pytest.fixture
 def update_goldens(request: pytest.FixtureRequest) -> bool:
     return bool(request.config.getoption("--update-goldens"))
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Start the tests that install into fresh virtual environments (the ``setup`` marker:
+    minutes each, mostly waiting on pip) first, so that with ``-n 2`` the rest of the suite runs
+    beside them instead of both workers waiting on them at the end."""
+    items.sort(key=lambda item: item.get_closest_marker("setup") is None)

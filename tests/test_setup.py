@@ -91,11 +91,13 @@ def stock_project(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return project_copy(tmp_path_factory.mktemp("stock") / "lagrange-cli")
 
 
-def run(command: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+def run(
+    command: str, cwd: Path, env: dict[str, str] | None = None
+) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         ["bash", "-c", command],
         cwd=cwd,
-        env=stock_environment(),
+        env={**stock_environment(), **(env or {})},
         capture_output=True,
         text=True,
         timeout=900,
@@ -126,6 +128,17 @@ def test_readme_quick_start_on_the_distribution_python(stock_project: Path) -> N
     assert re.search(r"^\d+ passed", result.stdout, flags=re.M), result.stdout[-2000:]
     where = python_says(venv_python, "import pytest, jsonschema; print(pytest.__file__)")
     assert where.startswith(str(stock_project / ".venv"))
+
+    # With a virtual environment active, scripts/test.sh uses it and makes no .venv.
+    active = stock_project / "active-env"
+    (stock_project / ".venv").rename(active)
+    activated = {"VIRTUAL_ENV": str(active), "PATH": f"{active}/bin:/usr/bin:/bin"}
+    result = run(
+        f"{test} -n 0 -q -p no:cacheprovider tests/test_schema.py", stock_project, activated
+    )
+    assert result.returncode == 0, (result.stdout + result.stderr)[-3000:]
+    assert re.search(r"^\d+ passed", result.stdout, flags=re.M)
+    assert "creating .venv" not in result.stderr and not (stock_project / ".venv").exists()
 
 
 def python_says(python: str, code: str) -> str:

@@ -11,12 +11,15 @@ from __future__ import annotations
 import functools
 import sys
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import click
 
 from . import __version__
 from .errors import InputError
+
+if TYPE_CHECKING:
+    from .model import System
 
 EXIT_OK = 0
 EXIT_FAILED = 1
@@ -188,7 +191,7 @@ def example_option(command: F) -> F:
     )(command)
 
 
-def load_file_or_example(file: str | None, example: str | None) -> tuple[Any, str]:
+def load_file_or_example(file: str | None, example: str | None) -> tuple[System, str]:
     """The system of FILE or of ``--example NAME``, and how messages name it."""
     from .model import load_system, parse_system
 

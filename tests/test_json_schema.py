@@ -221,3 +221,17 @@ def test_every_form_the_checker_accepts_validates(
 ) -> None:
     assert checker_errors(text) == []
     assert [e.message for e in validator.iter_errors(yaml.safe_load(text))] == []
+
+
+def test_draft_7_tools_read_it_the_same() -> None:
+    """Only keywords that mean the same in draft 7 (what many YAML language servers implement):
+    a draft-7 validator gives every example and every structural mistake the same verdict."""
+    s = {k: v for k, v in json_schema().items() if k != "$schema"}
+    jsonschema.Draft7Validator.check_schema(s)
+    draft7 = jsonschema.Draft7Validator(s)
+    for path in SYSTEMS:
+        assert draft7.is_valid(yaml.safe_load(path.read_text("utf-8"))), path.name
+    for name, text in STRUCTURAL_MISTAKES.items():
+        assert not draft7.is_valid(yaml.safe_load(text)), name
+    for name, text in LENIENT_FORMS.items():
+        assert draft7.is_valid(yaml.safe_load(text)), name

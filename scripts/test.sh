@@ -41,4 +41,10 @@ else
 fi
 
 "$python" -m pip install --quiet --disable-pip-version-check -e '.[test,docs]'
+
+# The YAML language server that editors run (VS Code, Neovim, ...), for the editor test of the
+# JSON Schema (tests/test_editor.py); with node's npm, into .cache/node.
+if command -v npm >/dev/null 2>&1 && [ ! -x .cache/node/node_modules/.bin/yaml-language-server ]; then
+  npm install --silent --no-audit --no-fund --prefix .cache/node yaml-language-server@1 >/dev/null
+fi
 exec "$python" -m pytest -n 2 "$@"

@@ -30,3 +30,10 @@ def _compiled_cache(
     if "LAGRANGE_CACHE_DIR" not in os.environ:
         shared = tmp_path_factory.getbasetemp() / "lagrange-cache"
         monkeypatch.setenv("LAGRANGE_CACHE_DIR", str(shared))
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Start the tests that install into fresh virtual environments (the ``setup`` marker:
+    minutes each, mostly waiting on pip) first, so that with ``-n 2`` the rest of the suite runs
+    beside them instead of both workers waiting on them at the end."""
+    items.sort(key=lambda item: item.get_closest_marker("setup") is None)

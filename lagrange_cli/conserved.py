@@ -173,14 +173,14 @@ def section(report: Report, d: Derivation, fmt: str) -> Any:
     rows = []
     notes = []
     for c in report.quantities:
-        rhs = show(c.expression, style)
-        if style == "latex":  # LaTeX has no room for notes: a short reason beside the value
+        remark = ""
+        if style == "latex":  # a short reason, on a line of its own below the value
             if c.kind == "momentum":
-                rhs += f" \\qquad \\text{{(}}{show_name(c.name[2:], style)}\\text{{ cyclic)}}"
+                remark = f"\\text{{(}}{show_name(c.name[2:], style)}\\text{{ cyclic)}}"
             elif c.equals_total_energy is not None:
                 relation = "=" if c.equals_total_energy else "\\neq"
-                rhs += f" \\qquad \\text{{(energy function, }} h {relation} T + U\\text{{)}}"
-        rows.append((show_name(c.name, style), rhs))
+                remark = f"\\text{{(energy function, }} h {relation} T + U\\text{{)}}"
+        rows.append((show_name(c.name, style), c.expression, remark))
         label = "h" if c.name == "h" else "p_" + unicode_name(c.name[2:])
         notes.append(f"{label}: {letters(c.reason, d)}")
     if not report.quantities:

@@ -186,35 +186,11 @@ def _solve_velocities(
 
 
 # -- display ------------------------------------------------------------------------------------
-def _display_names(expr: Any, style: str) -> dict[sp.Symbol, str]:
-    from .render import latex_name, unicode_name
-
-    names: dict[sp.Symbol, str] = {}
-    for sym in sp.sympify(expr).free_symbols:
-        if not isinstance(sym, sp.Symbol):
-            continue
-        name = sym.name
-        base = name[2:] if name.startswith("p_") and len(name) > 2 else None
-        if style == "text":
-            names[sym] = "p_" + unicode_name(base) if base else unicode_name(name)
-        else:
-            names[sym] = f"p_{{{latex_name(base)}}}" if base else latex_name(name)
-    return names
-
-
 def show(expr: Any, style: str) -> str:
     """``expr`` printed in ``style`` ("text" or "latex"), momenta as p_θ / ``p_{\\theta}``."""
     from .render import latex_sum, text_sum
 
-    expr = sp.sympify(expr)
-    if style == "text":
-        names = _display_names(expr, style)
-        plain = {s: sp.Symbol(f"p_{names[s][2:]}") for s in names if s.name.startswith("p_")}
-        # A symbol whose name is already Unicode passes through unicode_name unchanged.
-        return str(text_sum(expr.xreplace(plain) if plain else expr))
-    if not any(s.name.startswith("p_") for s in expr.free_symbols if isinstance(s, sp.Symbol)):
-        return str(latex_sum(expr))
-    return str(sp.latex(expr, symbol_names=_display_names(expr, style), mul_symbol=None))
+    return str(text_sum(expr) if style == "text" else latex_sum(expr))
 
 
 def show_name(name: str, style: str, dots: int = 0) -> str:
@@ -258,17 +234,17 @@ def section(h: Hamiltonian, fmt: str) -> Any:
     d = h.derivation
     s = d.state
     style = style_of(fmt)
-    rows: list[tuple[str, str]] = []
+    rows: list[tuple[str, Any]] = []
     for p, e in zip(h.momenta, h.momentum_expressions, strict=True):
-        rows.append((show_name(p.name, style), show(e, style)))
+        rows.append((show_name(p.name, style), e))
     notes: list[str] = []
     if h.hamiltonian is not None:
         assert h.velocities is not None and h.momentum_rates is not None
-        rows.append(("H", show(h.hamiltonian, style)))
+        rows.append(("H", h.hamiltonian))
         for q, v in zip(s.q, h.velocities, strict=True):
-            rows.append((show_name(q.name, style, dots=1), show(v, style)))
+            rows.append((show_name(q.name, style, dots=1), v))
         for p, r in zip(h.momenta, h.momentum_rates, strict=True):
-            rows.append((show_name(p.name, style, dots=1), show(r, style)))
+            rows.append((show_name(p.name, style, dots=1), r))
         notes.append(
             "Hamilton's equations: q̇ = ∂H/∂p, ṗ = −∂H/∂q"
             + (" plus the non-conservative terms" if _nonconservative(d) else "")

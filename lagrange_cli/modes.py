@@ -884,7 +884,7 @@ def _tuple(items: Sequence[str], style: str) -> str:
     if len(items) == 1:
         return items[0]
     inner = ", ".join(items)
-    return f"({inner})" if style == "text" else f"\\left({inner}\\right)"
+    return f"({inner})" if style == "text" or "\\frac" not in inner else f"\\left({inner}\\right)"
 
 
 def _about(style: str) -> str:
@@ -954,12 +954,12 @@ def _equilibria_section(a: Analysis, style: str) -> Any:
 
     d = a.derivation
     q = d.state.q
-    rows: list[tuple[str, str]] = []
+    rows: list[tuple[Any, ...]] = []
     notes: list[str] = []
     if a.conservative:
         rest = {v: sp.S.Zero for v in d.state.qd}
         U_eff = tidy(-d.lagrangian.xreplace(rest).xreplace(a.settings))
-        rows.append((_label("U_eff", "U_{\\mathrm{eff}}", style), show(U_eff, style)))
+        rows.append((_label("U_eff", "U_{\\mathrm{eff}}", style), U_eff))
         notes.append(
             "Equilibria solve ∂U_eff/∂q = 0 with U_eff = −L(q, q̇ = 0); stable where the Hessian"
             " K₀ of U_eff is positive definite."
@@ -968,10 +968,9 @@ def _equilibria_section(a: Analysis, style: str) -> Any:
         notes.append(
             "Equilibria solve F(q, q̇ = 0) = 0; stable where K₀ = −∂F/∂q is positive definite."
         )
-    spacer = "   " if style == "text" else " \\qquad "
     for e in a.equilibria:
         lhs, rhs = _point(e, q, style)
-        rows.append((lhs, rhs + spacer + _stability(e, style)))
+        rows.append((lhs, rhs, _stability(e, style)))  # the stability as an aside
     if not a.equilibria and a.searched:
         notes.append("No equilibrium found: no configuration balances the forces at rest.")
     elif not a.searched:
@@ -998,6 +997,7 @@ def _equilibria_section(a: Analysis, style: str) -> Any:
 
 def _linear_section(a: Analysis, style: str) -> Any:
     from .hamiltonian import show_matrix
+    from .layout import Eq
     from .render import Section, json_expr, unicode_name
 
     chosen = a.chosen
@@ -1020,10 +1020,13 @@ def _linear_section(a: Analysis, style: str) -> Any:
         equation += "K_{0} \\delta q"
         rows = [(lhs, rhs)]
     rows.append((equation, "0"))
-    rows.append((_label("M₀", "M_{0}", style), show_matrix(a.M0, style)))
-    if damped:
-        rows.append((_label("C₀", "C_{0}", style), show_matrix(a.C0, style)))
-    rows.append((_label("K₀", "K_{0}", style), show_matrix(a.K0, style)))
+    for text, latex, m in [("M₀", "M_{0}", a.M0), ("C₀", "C_{0}", a.C0), ("K₀", "K_{0}", a.K0)]:
+        if text == "C₀" and not damped:
+            continue
+        if style == "text":
+            rows.append((text, show_matrix(m, style)))
+        else:  # a matrix: the layout layer writes it entry by entry where it does not fit
+            rows.append(Eq(latex, sp.ImmutableMatrix(m), label=latex.replace("_{0}", "^{0}")))
     dq = _tuple(["δ" + unicode_name(x.name) for x in q], "text")
     return Section(
         title,
@@ -1045,7 +1048,7 @@ def _modes_section(a: Analysis, style: str) -> Any:
     from .render import Section
 
     q = a.derivation.state.q
-    rows: list[tuple[str, str]] = []
+    rows: list[tuple[Any, ...]] = []
     notes: list[str] = []
     if a.modes:
         notes.append(
@@ -1056,17 +1059,18 @@ def _modes_section(a: Analysis, style: str) -> Any:
     for k, m in enumerate(a.modes, start=1):
         sub = str(k).translate(_SUBSCRIPTS)
         symbolic = not m.omega_squared.is_Float
-        value = show(m.omega_squared, style) if symbolic else _number(m.value or 0.0, style)
+        value: Any = m.omega_squared if symbolic else _number(m.value or 0.0, style)
+        about = ""
         if m.value is not None and symbolic and not m.omega_squared.is_Rational:
-            value += _about(style) + _number(m.value, style)
-        rows.append((_label(f"ω{sub}²", f"\\omega_{{{k}}}^{{2}}", style), value))
+            about = _about(style).strip() + " " + _number(m.value, style)
+        rows.append((_label(f"ω{sub}²", f"\\omega_{{{k}}}^{{2}}", style), value, about))
         if m.omega is not None and m.period is not None:
             w, T = _number(m.omega, style), _number(m.period, style)
             if style == "text":
                 rows.append((f"ω{sub}", f"{w} rad/s   (period T{sub} = {T} s)"))
             else:
-                frequency = f"{w}\\ \\mathrm{{rad/s}} \\qquad T_{{{k}}} = {T}\\ \\mathrm{{s}}"
-                rows.append((f"\\omega_{{{k}}}", frequency))
+                period = f"\\text{{period }} T_{{{k}}} = {T}\\ \\mathrm{{s}}"
+                rows.append((f"\\omega_{{{k}}}", f"{w}\\ \\mathrm{{rad/s}}", period))
         elif m.value is not None and abs(m.value) <= 1e-9 * largest:
             notes.append(f"Mode {k}: ω² = 0, no restoring force (a free drift).")
         elif m.value is not None and m.value < 0:

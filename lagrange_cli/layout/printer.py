@@ -1,0 +1,437 @@
+r"""One printer per output format, over the records of :mod:`.document`.
+
+SymPy-printing style: :class:`Printer` dispatches on the record's class to ``_print_<Class>``;
+:class:`TextPrinter`, :class:`LatexPrinter` and :class:`MarkdownPrinter` say how each is
+written. Settings (the width, standalone) are given once, to the printer.
+
+The LaTeX rules, written once for every command:
+
+- each block is one ``align*``; its left column is as wide as its widest short left-hand side;
+- a right-hand side too wide for the line is broken (:mod:`.breaking`): continuation lines
+  ``&\quad + …`` start with the operator, indented past the ``=``;
+- a long left-hand side stands on a line of its own, the right-hand side after it;
+- a long fraction whose denominator is long too names the denominator once, ``D = …``;
+- a matrix wider than the line is written entry by entry (``M_{11} = …``), a vector component
+  by component;
+- an aside (``remark``) is set on its own line, never after ``\qquad``; prose notes are
+  paragraphs between the displays.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import sympy as sp
+
+from .breaking import Breaker, Line
+from .document import Block, Document, Eq, Parameter, Prose
+from .escape import latex_escape
+from .math import Box, Context, Frac, Style, Sum, Verbatim
+
+#: Text widths in points (10 pt Computer Modern): ``article`` at 10 pt, one column of
+#: ``twocolumn``, and a ``beamer`` frame (307 pt at 11 pt, so 279 pt of 10 pt type).
+WIDTHS = {"article": 345.0, "twocolumn": 229.5, "beamer": 279.0}
+DEFAULT_WIDTH = WIDTHS["article"]
+#: The estimate of :mod:`.metrics` is taken with this margin (points kept free on each line).
+SAFETY = 6.0
+QUAD = 10.0
+#: A left-hand side wider than this share of the line stands on a line of its own.
+LONG_LHS = 0.35
+
+
+def parse_width(value: str) -> float:
+    """``--width``: points (``300``, ``300pt``) or a name (``article``, ``twocolumn``, ``beamer``)."""
+    text = value.strip().lower()
+    if text in WIDTHS:
+        return WIDTHS[text]
+    number = text[:-2] if text.endswith("pt") else text
+    try:
+        width = float(number)
+    except ValueError:
+        names = ", ".join(WIDTHS)
+        raise ValueError(f"--width takes points or one of {names}, not {value!r}") from None
+    if not 50 <= width <= 5000:
+        raise ValueError(f"--width {value}: expected between 50 and 5000 points")
+    return width
+
+
+class Printer:
+    """Dispatch on the record type; subclasses write ``_print_<Record>``."""
+
+    def __init__(self, width: float | None = None):
+        self.width = width
+
+    def doprint(self, node: Any) -> str:
+        method = getattr(self, f"_print_{type(node).__name__}")
+        return str(method(node))
+
+    def style(self, doc: Document) -> Style:
+        raise NotImplementedError
+
+
+# -- text ---------------------------------------------------------------------------------------
+class TextPrinter(Printer):
+    """Unicode text: ``  lhs = rhs``, one equation per line unless ``width`` (characters)
+    asks for long ones to wrap at top-level + and − with a hanging indent."""
+
+    def _print_Document(self, doc: Document) -> str:
+        self._style = Style(False, Context(frozenset(doc.coordinates), doc.time))
+        head = doc.name + (f" — {doc.title}" if doc.title and doc.title != doc.name else "")
+        lines = [head]
+        if doc.subtitle:
+            lines.append(doc.subtitle)
+        lines.append("")
+        for block in doc.blocks:
+            lines += self.block(block)
+            lines.append("")
+        return "\n".join(lines[:-1]) + "\n"
+
+    def block(self, block: Block) -> list[str]:
+        lines = [block.title] if block.title else []
+        for row in block.rows:
+            lines += self.row(row)
+        lines += [f"  {note.text}" for note in block.notes]
+        return lines
+
+    def side(self, x: Any, leading: tuple[sp.Symbol, ...] = (), split: Any = ()) -> Box:
+        return Verbatim(x) if isinstance(x, str) else self._style.box(x, leading, split)
+
+    def row(self, row: Eq) -> list[str]:
+        style = self._style
+        if isinstance(row.rhs, sp.MatrixBase):
+            head = f"  {self.name(row.lhs)} = "
+            return self.matrix(row.rhs, head)
+        if isinstance(row.rhs, tuple):
+            return [f"  {self.name(row.lhs)} = (" + ", ".join(style.expr(x) for x in row.rhs) + ")"]
+        if not isinstance(row.lhs, str) and row.rhs == 0 and not isinstance(row.rhs, str):
+            head, box, tail = "  ", self.side(row.lhs, row.leading, row.split), " = 0"
+        else:
+            head = f"  {self.name(row.lhs)} = "
+            box, tail = self.side(row.rhs, row.leading, row.split), ""
+        remark = f"   {row.remark}" if row.remark else ""
+        flat = style.flat(box)
+        if self.width is None or len(head) + style.width(flat + tail) <= self.width:
+            return [head + flat + tail + remark]
+        breaker = Breaker(style, max(20.0, self.width - len(head)), 2.0)
+        lines = breaker.lines(box, breaker.width - len(tail))
+        out = [head + lines[0][1]]
+        out += [" " * (len(head) + 2 * level) + text for level, text in lines[1:]]
+        out[-1] += tail + remark
+        return out
+
+    def name(self, x: Any) -> str:
+        return x if isinstance(x, str) else self._style.expr(x)
+
+    def matrix(self, m: sp.MatrixBase, head: str) -> list[str]:
+        cells = [[self._style.expr(m[i, k]) for k in range(m.shape[1])] for i in range(m.shape[0])]
+        widths = [max(len(row[k]) for row in cells) for k in range(m.shape[1])]
+        lines = ["[ " + ",  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)) + " ]"
+                 for row in cells]  # fmt: skip
+        return [head + lines[0], *[" " * len(head) + line for line in lines[1:]]]
+
+
+# -- LaTeX --------------------------------------------------------------------------------------
+class LatexPrinter(Printer):
+    """LaTeX for pdflatex with amsmath and amssymb: a fragment, or a whole ``article``."""
+
+    def __init__(self, width: float | None = None, standalone: bool = False):
+        super().__init__(DEFAULT_WIDTH if width is None else width)
+        self.standalone = standalone
+
+    @property
+    def line(self) -> float:
+        assert self.width is not None
+        return self.width - SAFETY
+
+    def _print_Document(self, doc: Document) -> str:
+        self._style = Style(True, Context(frozenset(doc.coordinates), doc.time))
+        self._used = self.used_names(doc)
+        body = "".join(self.block(b) for b in doc.blocks)
+        if not self.standalone:
+            return f"% {doc.name}: {doc.comment}\n" + body
+        title = latex_escape(doc.title or doc.name) + (f": {doc.subtitle}" if doc.subtitle else "")
+        description = f"\n{latex_escape(doc.description)}\n" if doc.description else ""
+        return (
+            "\\documentclass{article}\n"
+            "\\usepackage[utf8]{inputenc}\n"
+            "\\usepackage{amsmath}\n"
+            "\\usepackage{amssymb}\n"
+            "\\allowdisplaybreaks\n"
+            "\\begin{document}\n"
+            f"\\section*{{{title}}}\n{description}\n"
+            f"{self.parameters(doc)}"
+            f"{body}"
+            "\\end{document}\n"
+        )
+
+    def used_names(self, doc: Document) -> set[str]:
+        names: set[str] = set()
+        for block in doc.blocks:
+            for row in block.rows:
+                for side in (row.lhs, row.rhs):
+                    if isinstance(side, sp.Basic):
+                        names |= {s.name for s in side.free_symbols if isinstance(s, sp.Symbol)}
+        return names
+
+    def parameters(self, doc: Document) -> str:
+        """The parameters as a table: symbol, value, unit (when declared), description; the
+        description column wraps to the room the others leave."""
+        if not doc.parameters:
+            return ""
+        from .metrics import latex_width, text_width
+        from .names import latex_name
+
+        head = ["symbol", "value", *(["unit"] if doc.units else []), "description"]
+        rows = []
+        widths = [text_width(h) for h in head[:-1]]
+        for p in doc.parameters:
+            cells = [f"${latex_name(p.name)}$", "" if p.value is None else f"{p.value:g}"]
+            if doc.units:
+                from ..units import latex_unit
+
+                cells.append(f"${latex_unit(p.unit)}$" if p.unit else "")
+            for k, cell in enumerate(cells):
+                plain = cell.strip("$")
+                w = latex_width(plain) if cell.startswith("$") else text_width(cell)
+                widths[k] = max(widths[k], w)
+            rows.append(" & ".join([*cells, latex_escape(p.description)]) + " \\\\")
+        assert self.width is not None
+        room = self.width - sum(widths) - 12.0 * len(head) - 4.0
+        spec = "l" * (len(head) - 1) + f"p{{{max(room, 60.0):.0f}pt}}"
+        table = "\n".join([f"\\begin{{tabular}}{{{spec}}}", " & ".join(head) + " \\\\ \\hline",
+                           *rows, "\\end{tabular}"])  # fmt: skip
+        return f"\\begin{{center}}\n{table}\n\\end{{center}}\n\n"
+
+    def block(self, block: Block) -> str:
+        parts = []
+        if block.title:
+            parts.append(self.heading(block))
+        if block.rows:
+            parts.append("\\begin{align*}\n" + self.join(self.rows(block)) + "\n\\end{align*}\n")
+        if block.latex_notes:
+            parts += [self.prose(n) + "\n\n" for n in block.notes]
+        return "".join(parts)
+
+    def heading(self, block: Block) -> str:
+        return f"\\noindent {latex_escape(block.title)}:\n"
+
+    def prose(self, note: Prose) -> str:
+        return note.latex or latex_escape(note.text)
+
+    @staticmethod
+    def join(lines: list[str]) -> str:
+        return " \\\\\n".join("  " + line for line in lines)
+
+    # rows
+    def rows(self, block: Block) -> list[str]:
+        """The lines of the block's ``align*`` (without the ``\\\\``)."""
+        style = self._style
+        short = LONG_LHS * self.line
+        lefts: list[tuple[Eq, str | None]] = []
+        for row in block.rows:
+            lefts.append((row, self.left(row)))
+        column = max(
+            [style.width(t) for _, t in lefts if t is not None and style.width(t) <= short],
+            default=0.0,
+        )
+        equals = style.width("{}={}")
+        out: list[str] = []
+        named: dict[str, tuple[str, Box]] = {}
+        for row, left in lefts:
+            out += self.row(
+                row, left, column, equals, short, named if block.name_denominators else None
+            )
+        for name, box in named.values():
+            out += self.place(name, box, column, equals, short)
+        return out
+
+    def left(self, row: Eq) -> str | None:
+        """The left-hand side; None for an equation ``expr = 0``."""
+        if isinstance(row.lhs, str):
+            return row.lhs
+        if isinstance(row.rhs, (sp.MatrixBase, tuple)) or not (
+            isinstance(row.rhs, sp.Basic) and row.rhs == 0
+        ):
+            return style_expr(self._style, row.lhs)
+        return None
+
+    def row(
+        self,
+        row: Eq,
+        left: str | None,
+        column: float,
+        equals: float,
+        short: float,
+        named: dict[str, tuple[str, Box]] | None,
+    ) -> list[str]:
+        style = self._style
+        remark = [f"&\\quad {row.remark}"] if row.remark else []
+        if left is None:  # an equation expr = 0
+            box = style.box(row.lhs, row.leading, row.split)
+            flat = style.flat(box)
+            if style.width(flat) <= short:
+                return [f"{flat} &= 0", *remark]
+            breaker = Breaker(style, self.line - column, QUAD)
+            lines = breaker.lines(box, breaker.width - style.width("{}=0"))
+            lines[-1] = (lines[-1][0], lines[-1][1] + " = 0")
+            return [*self.continued(lines, "& "), *remark]
+        if isinstance(row.rhs, sp.MatrixBase):
+            return [*self.matrix(left, row.rhs, row.label, column, equals, short), *remark]
+        if isinstance(row.rhs, tuple):
+            return [*self.vector(left, row.rhs, column, equals, short), *remark]
+        box = (
+            Verbatim(row.rhs)
+            if isinstance(row.rhs, str)
+            else style.box(row.rhs, row.leading, row.split)
+        )
+        if named is not None:
+            box = self.name_denominator(box, column, equals, named)
+        return [*self.place(left, box, column, equals, short), *remark]
+
+    def place(self, left: str, box: Box, column: float, equals: float, short: float) -> list[str]:
+        """``left &= box``, broken; a long ``left`` on a line of its own."""
+        style = self._style
+        breaker = Breaker(style, self.line - column, QUAD)
+        if style.width(left) > short:
+            lines = breaker.lines(box, breaker.width - equals)
+            return [f"& {left}", *self.continued(lines, "&= ", level_offset=0)]
+        lines = breaker.lines(box, breaker.width - equals)
+        return self.continued(lines, f"{left} &= ")
+
+    def continued(self, lines: list[Line], head: str, level_offset: int = 0) -> list[str]:
+        out = [head + lines[0][1]]
+        for level, text in lines[1:]:
+            out.append("&" + "\\quad " * (level + level_offset) + text)
+        return out
+
+    def name_denominator(
+        self, box: Box, column: float, equals: float, named: dict[str, tuple[str, Box]]
+    ) -> Box:
+        """A fraction too long for the line whose denominator is long too: ``N/D``, D named."""
+        style = self._style
+        negative = isinstance(box, Sum) and len(box.terms) == 1 and box.terms[0][0]
+        inner = box.terms[0][1] if negative and isinstance(box, Sum) else box
+        if not isinstance(inner, Frac):
+            return box
+        room = self.line - column - equals
+        denominator = style.flat(inner.denominator)
+        if style.width(style.flat(box)) <= room or style.width(denominator) < 0.3 * room:
+            return box
+        if denominator not in named:
+            name = self.fresh_name(len(named))
+            named[denominator] = (name, inner.denominator)
+        replaced = Frac(inner.numerator, Verbatim(named[denominator][0]))
+        return Sum(((True, replaced),)) if negative else replaced
+
+    def fresh_name(self, k: int) -> str:
+        for candidate in ("D", "\\Delta", "Q"):
+            if candidate.strip("\\") not in self._used:
+                return candidate if k == 0 else f"{candidate}_{{{k + 1}}}"
+        return f"D'_{{{k + 1}}}"
+
+    def matrix(
+        self, left: str, m: sp.MatrixBase, label: str, column: float, equals: float, short: float
+    ) -> list[str]:
+        style = self._style
+        cells = [[style.expr(m[i, k]) for k in range(m.shape[1])] for i in range(m.shape[0])]
+        rows = " \\\\ ".join(" & ".join(row) for row in cells)
+        flat = f"\\begin{{pmatrix}} {rows} \\end{{pmatrix}}"
+        if style.width(left) <= short and style.width(flat) <= self.line - column - equals:
+            return [f"{left} &= {flat}"]
+        name = label or left
+        out = []
+        n, c = m.shape
+        symmetric = n == c and m == m.T
+        for i in range(n):
+            for k in range(i if symmetric else 0, c):
+                index = f"{i + 1}{k + 1}" if max(n, c) < 10 else f"{i + 1},{k + 1}"
+                if m[i, k] == 0 and symmetric:
+                    continue
+                out += self.place(f"{name}_{{{index}}}", style.box(m[i, k]), column, equals, short)
+        if symmetric:
+            out.append(
+                f"&\\quad \\text{{(symmetric; other entries 0)}}"
+                if any(m[i, k] == 0 for i in range(n) for k in range(i, c))
+                else "&\\quad \\text{(symmetric)}"
+            )
+        return out
+
+    def vector(
+        self, left: str, items: Sequence[Any], column: float, equals: float, short: float
+    ) -> list[str]:
+        style = self._style
+        texts = [style_expr(style, x) for x in items]
+        inner = ",\\ ".join(texts)
+        flat = f"\\left({inner}\\right)" if "\\frac" in inner else f"({inner})"
+        room = self.line - column - equals
+        if style.width(left) <= short and style.width(flat) <= room:
+            return [f"{left} &= {flat}"]
+        breaker = Breaker(style, self.line - column, QUAD)
+        lines: list[Line] = []
+        for k, x in enumerate(items):
+            opening = "\\bigl(" if k == 0 else ""
+            closing = "\\bigr)" if k == len(items) - 1 else ","
+            pad = style.width(opening + closing)
+            level = 0 if k == 0 else 1
+            piece = breaker.lines(style.box(x), breaker.room(level, room) - pad, level)
+            piece[0] = (piece[0][0], opening + piece[0][1])
+            piece[-1] = (piece[-1][0], piece[-1][1] + closing)
+            lines += piece
+        if style.width(left) > short:
+            return [f"& {left}", *self.continued(lines, "&= ")]
+        return self.continued(lines, f"{left} &= ")
+
+
+def style_expr(style: Style, x: Any) -> str:
+    if isinstance(x, str):
+        return x
+    return style.flat(style.box(x)) if isinstance(x, sp.Basic) else str(x)
+
+
+# -- Markdown -----------------------------------------------------------------------------------
+class MarkdownPrinter(LatexPrinter):
+    """Markdown with ``$$`` math: each block's equations in one ``aligned``, broken as LaTeX."""
+
+    def _print_Document(self, doc: Document) -> str:
+        from .names import latex_name
+
+        self._style = Style(True, Context(frozenset(doc.coordinates), doc.time))
+        self._used = self.used_names(doc)
+        parts = [f"# {doc.title or doc.name}" + (f": {doc.subtitle}" if doc.subtitle else ""), ""]
+        if doc.description:
+            parts += [doc.description.strip(), ""]
+        if doc.coordinates and not doc.subtitle:
+            parts += [
+                "Coordinates: " + ", ".join(f"${latex_name(q)}$" for q in doc.coordinates),
+                "",
+            ]
+        parts += self.table(doc.parameters, doc.units)
+        for block in doc.blocks:
+            parts += [f"## {block.title}", ""]
+            if block.rows:
+                parts += [self.math(self.rows(block)), ""]
+            if block.notes:
+                parts += [*(n.text for n in block.notes), ""]
+        return "\n".join(parts)
+
+    def math(self, lines: list[str]) -> str:
+        if len(lines) == 1 and lines[0].count("&") == 1 and " &= " in lines[0]:
+            return "$$" + lines[0].replace(" &= ", " = ") + "$$"
+        return "$$\n\\begin{aligned}\n" + " \\\\\n".join(lines) + "\n\\end{aligned}\n$$"
+
+    @staticmethod
+    def table(parameters: Sequence[Parameter], units: bool) -> list[str]:
+        from .names import latex_name
+
+        if not parameters:
+            return []
+        if units:
+            out = ["| parameter | value | unit | description |", "|---|---|---|---|"]
+        else:
+            out = ["| parameter | value | description |", "|---|---|---|"]
+        for p in parameters:
+            value = "" if p.value is None else f"{p.value:g}"
+            unit = f" {p.unit} |" if units else ""
+            out.append(f"| ${latex_name(p.name)}$ | {value} |{unit} {p.description} |")
+        return [*out, ""]

@@ -140,6 +140,14 @@ def output_options(command: F) -> F:
             help="With LaTeX: a complete document that compiles with pdflatex.",
         ),
         click.option(
+            "--width",
+            default=None,
+            metavar="WIDTH",
+            help="Line width: LaTeX/Markdown in points or article (345, the default), twocolumn,"
+            " beamer; text in characters (default: the terminal's width on a terminal, else"
+            " no wrapping).",
+        ),
+        click.option(
             "-o",
             "--output",
             type=click.Path(dir_okay=False, allow_dash=True),
@@ -163,6 +171,29 @@ def output_format(fmt: str | None, as_latex: bool, standalone: bool) -> str:
             raise click.UsageError("--standalone goes with LaTeX output (--latex)")
         fmt = "latex"
     return fmt or "text"
+
+
+def output_width(width: str | None, fmt: str, output: str | None) -> float | None:
+    """The line width asked for by --width for ``fmt``: points for LaTeX and Markdown,
+    characters for text; text on a terminal defaults to the terminal's width."""
+    if fmt == "json":
+        return None
+    if width is None:
+        if fmt == "text" and (output is None or output == "-") and sys.stdout.isatty():
+            import shutil
+
+            return float(shutil.get_terminal_size().columns)
+        return None
+    if fmt == "text":
+        if not width.isdigit() or int(width) < 20:
+            raise click.UsageError(f"--width {width}: text takes a number of characters (>= 20)")
+        return float(width)
+    from .layout import parse_width
+
+    try:
+        return parse_width(width)
+    except ValueError as error:
+        raise click.UsageError(str(error)) from None
 
 
 def display_name(file: str) -> str:
@@ -210,6 +241,7 @@ def derive(
     standalone: bool,
     solve: str,
     output: str | None,
+    width: str | None = None,
     strict_units: bool = False,
     steps: bool = False,
     hamiltonian: bool = False,
@@ -220,6 +252,7 @@ def derive(
     FILE is a system file (YAML), or - for standard input.
     """
     fmt = output_format(fmt, as_latex, standalone)
+    line_width = output_width(width, fmt, output)
     if form == "mass-matrix":  # issue 5: M q̈ = F instead of the solved accelerations
         if solve == "always":
             raise click.UsageError("--form mass-matrix contradicts --solve always")
@@ -239,7 +272,14 @@ def derive(
         warn(where, note)
     from .document import document
 
-    text = document(derivation, fmt, standalone=standalone, hamiltonian=hamiltonian, steps=steps)
+    text = document(
+        derivation,
+        fmt,
+        standalone=standalone,
+        hamiltonian=hamiltonian,
+        steps=steps,
+        width=line_width,
+    )
     emit(text, output)
 
 

@@ -18,6 +18,7 @@ from .cli import (
     display_name,
     emit,
     output_format,
+    output_width,
     output_options,
     report_errors,
     warn,
@@ -127,6 +128,7 @@ def modes(
     as_latex: bool,
     standalone: bool,
     output: str | None,
+    width: str | None = None,
 ) -> None:
     """Equilibria of FILE, their stability, and the normal modes about one of them.
 
@@ -136,6 +138,7 @@ def modes(
     equilibrium chosen with --about (or the first stable one). FILE may be - (stdin).
     """
     fmt = output_format(fmt, as_latex, standalone)
+    line_width = output_width(width, fmt, output)
 
     from .mechanics import derive
     from .model import load_system
@@ -153,5 +156,11 @@ def modes(
         analysis = analyse(derivation, about=point, settings=settings)
     except NotAnEquilibrium as error:
         raise InputError(Location("--about " + ",".join(about)), str(error)) from None
-    text = render(derivation, fmt, standalone=standalone, sections=sections(analysis, fmt))
+    text = render(
+        derivation,
+        fmt,
+        standalone=standalone,
+        sections=sections(analysis, fmt),
+        width=line_width,
+    )
     emit(text, output)

@@ -17,8 +17,11 @@ def document(
     standalone: bool = False,
     hamiltonian: bool = False,
     steps: bool = False,
+    width: float | None = None,
 ) -> str:
-    """The full output of ``lagrange derive`` for ``derivation`` in format ``fmt``."""
+    """The full output of ``lagrange derive`` for ``derivation`` in format ``fmt``.
+
+    ``width``: the line width (points for LaTeX and Markdown, characters for text)."""
     from .conserved import derive_sections
     from .render import render
 
@@ -26,5 +29,7 @@ def document(
     if steps:
         from .steps import render_steps
 
-        return render_steps(derivation, fmt, standalone=standalone, sections=sections)
-    return render(derivation, fmt, standalone=standalone, sections=sections)
+        return render_steps(
+            derivation, fmt, standalone=standalone, sections=sections, width=width
+        )
+    return render(derivation, fmt, standalone=standalone, sections=sections, width=width)

@@ -186,10 +186,9 @@ def _mass_matrix_block(d: Derivation, fmt: str) -> Block:
         title = "Mass-matrix form"
         rows = []
     matrix_form = d.solve_status == "not requested" and fmt != "text"
-    if matrix_form:
-        rows.append(Eq("q", sp.Matrix([st.q]).T if False else tuple(st.q)))
+    if matrix_form:  # the matrices, each entry by entry where it does not fit
         rows.append(eq("M", sp.ImmutableMatrix(d.mass_matrix), label="M"))
-        rows.append(eq("F", tuple(d.forcing) if n > 1 else d.forcing[0]))
+        rows.append(eq("F", sp.ImmutableMatrix(n, 1, list(d.forcing)), label="F"))
         if d.multipliers:
             rows.append(eq("A", sp.ImmutableMatrix(d.constraint_jacobian), label="A"))
     else:

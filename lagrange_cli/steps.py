@@ -9,7 +9,7 @@ velocity); each body's kinetic energy; T, U and L = T − U; then for each coord
 the Euler–Lagrange equation d/dt ∂L/∂q̇ − ∂L/∂q + ∂R/∂q̇ − Q_q − Σ_j λ_j ∂f_j/∂q = 0, and last
 the accelerations. :func:`transcript` computes the steps (pure: a derivation in, steps out);
 :func:`render_steps` prints them as text, Markdown, LaTeX or JSON (the derivation's JSON with a
-``steps`` key added), reusing the printers of :mod:`lagrange_cli.render`.
+``steps`` key added), laid out by :mod:`lagrange_cli.layout` like every other output.
 """
 
 from __future__ import annotations
@@ -23,18 +23,9 @@ import sympy as sp
 
 from . import rigid3d
 from .mechanics import Derivation
-from .render import (
-    Section,
-    json_expr,
-    latex_expr,
-    latex_name,
-    latex_sum,
-    render,
-    text_expr,
-    text_sum,
-    unicode_name,
-)
-from .render import _latex_escape as latex_text  # plain text made safe for pdflatex
+from .layout import Block, Document, Eq, Prose
+from .layout.escape import latex_escape as latex_text  # plain text made safe for pdflatex
+from .render import Section, json_expr, latex_name, render, section_block, shown, unicode_name
 from .rigid3d import short as tidy  # tidy, or a Pythagorean form where shorter
 
 Value: TypeAlias = "sp.Expr | tuple[sp.Expr, ...] | sp.ImmutableMatrix"
@@ -256,101 +247,39 @@ def transcript(d: Derivation) -> tuple[Step, ...]:
 
 
 # -- printing ---------------------------------------------------------------------------------
-def _text_value(value: Value, leading: tuple[sp.Symbol, ...], indent: int) -> list[str]:
-    if isinstance(value, sp.MatrixBase):
-        cells = [
-            [text_expr(value[i, k]) for k in range(value.shape[1])] for i in range(value.shape[0])
-        ]
-        widths = [max(len(row[k]) for row in cells) for k in range(value.shape[1])]
-        lines = ["[ " + ",  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)) + " ]"
-                 for row in cells]  # fmt: skip
-        return [lines[0], *[" " * indent + line for line in lines[1:]]]
-    if isinstance(value, tuple):
-        return ["(" + ", ".join(text_expr(x) for x in value) + ")"]
-    return [text_sum(value, leading)]
-
-
-def _text_row(row: Row) -> list[str]:
+def _eq(row: Row, latex: bool) -> Eq:
+    """A step's row as a row of the layout layer, in display form."""
     if not isinstance(row.lhs, Label):
-        return [f"  {text_sum(row.lhs, row.leading)} = 0"]
-    head = f"  {row.lhs.text} = "
-    lines = _text_value(row.value, row.leading, len(head))
-    return [head + lines[0], *lines[1:]]
+        return Eq(shown(row.lhs), sp.S.Zero, leading=row.leading)
+    lhs = row.lhs.latex if latex else row.lhs.text
+    return Eq(lhs, shown(row.value), leading=row.leading, label=row.lhs.latex if latex else "")
 
 
-def _latex_value(value: Value, leading: tuple[sp.Symbol, ...]) -> str:
-    if isinstance(value, sp.MatrixBase):
-        rows = [" & ".join(latex_expr(value[i, k]) for k in range(value.shape[1]))
-                for i in range(value.shape[0])]  # fmt: skip
-        return "\\begin{pmatrix} " + " \\\\ ".join(rows) + " \\end{pmatrix}"
-    if isinstance(value, tuple):
-        return "\\left(" + ",\\ ".join(latex_expr(x) for x in value) + "\\right)"
-    return latex_sum(value, leading)
-
-
-def _latex_row(row: Row) -> str:
-    if not isinstance(row.lhs, Label):
-        return f"{latex_sum(row.lhs, row.leading)} &= 0"
-    return f"{row.lhs.latex} &= {_latex_value(row.value, row.leading)}"
-
-
-#: Visible characters of mathematics on a line of the standalone document (A4, 2 cm margins).
-LINE_WIDTH = 80
-
-
-def _broken_row(row: Row) -> str:
-    """A row of an ``align*``, its long sums broken before a top-level + or − (LaTeX does not
-    break displayed equations by itself); an equation ``expr = 0`` starts at the ``&``."""
-    if not isinstance(row.lhs, Label):
-        rows = _break(f"{latex_sum(row.lhs, row.leading)} = 0", LINE_WIDTH)
-        return "& " + " \\\\\n  &\\quad ".join(rows)
-    lhs = row.lhs.latex
-    rows = _break(_latex_value(row.value, row.leading), LINE_WIDTH - _visible(lhs))
-    return f"{lhs} &= " + " \\\\\n  &\\quad ".join(rows)
-
-
-def _break(latex: str, width: int) -> list[str]:
-    """``latex`` cut into lines of about ``width`` visible characters, at top-level + and −."""
-    if _visible(latex) <= width:
-        return [latex]
-    pieces: list[str] = []
-    depth = 0
-    start = 0
-    i = 0
-    while i < len(latex):
-        if latex.startswith("\\left", i):
-            depth += 1
-            i += 5
-            continue
-        if latex.startswith("\\right", i):
-            depth -= 1
-            i += 6
-            continue
-        char = latex[i]
-        if char == "{":
-            depth += 1
-        elif char == "}":
-            depth -= 1
-        elif depth == 0 and latex.startswith((" + ", " - "), i) and i > start:
-            pieces.append(latex[start:i])
-            start = i + 1
-        i += 1
-    pieces.append(latex[start:])
-    lines: list[str] = []
-    for piece in pieces:
-        if lines and _visible(lines[-1] + piece) <= width:
-            lines[-1] += " " + piece
-        else:
-            lines.append(piece)
-    return lines
-
-
-def _visible(latex: str) -> int:
-    """A rough count of the characters ``latex`` shows (commands as one letter, braces none)."""
-    text = re.sub(r"\\(left|right|dot|ddot|mathrm|mathbf|boldsymbol|quad|[,;!])", "", latex)
-    text = re.sub(r"\\(sin|cos|tan|log|exp)", "sin", text)
-    text = re.sub(r"\\[A-Za-z]+", "x", text)
-    return len(re.sub(r"[{}_^\s]", "", text))
+def steps_document(
+    d: Derivation, steps: Sequence[Step], sections: Sequence[Section], fmt: str
+) -> Document:
+    """The transcript as a document of the layout layer: one numbered block per step."""
+    latex = fmt != "text"
+    blocks = []
+    for number, step in enumerate(steps, 1):
+        notes = ()
+        if step.note:
+            notes = (Prose(f"({step.note})", f"({step.latex_note or latex_text(step.note)})"),)
+        rows = tuple(_eq(r, latex) for r in step.rows)
+        blocks.append(Block(f"{number}. {step.title}", rows, notes, latex_notes=True))
+    blocks += [section_block(section, latex_notes=True) for section in sections]
+    s = d.system
+    return Document(
+        name=s.name,
+        title=s.title,
+        blocks=tuple(blocks),
+        description=s.description,
+        coordinates=tuple(q.name for q in d.state.q),
+        time=d.state.time.name,
+        subtitle="Derivation, step by step" if fmt == "text" else "the derivation, step by step",
+        comment="the derivation, step by step",
+        subsections=True,
+    )
 
 
 def _json_value(value: Value) -> Any:
@@ -389,95 +318,6 @@ def steps_json(steps: Sequence[Step]) -> list[dict[str, Any]]:
     return out
 
 
-def _heading(d: Derivation) -> str:
-    return d.system.title or d.system.name
-
-
-def render_text_steps(d: Derivation, steps: Sequence[Step], sections: Sequence[Section]) -> str:
-    s = d.system
-    lines = [s.name + (f" — {s.title}" if s.title and s.title != s.name else ""),
-             "Derivation, step by step", ""]  # fmt: skip
-    for number, step in enumerate(steps, 1):
-        lines.append(f"{number}. {step.title}")
-        for row in step.rows:
-            lines += _text_row(row)
-        if step.note:
-            lines.append(f"  ({step.note})")
-        lines.append("")
-    for section in sections:
-        lines.append(section.title)
-        lines += [f"  {_side(a, text=True)} = {_side(b, text=True)}" for a, b in section.rows]
-        lines += [f"  {note}" for note in section.text_notes]
-        lines.append("")
-    return "\n".join(lines[:-1]) + "\n"
-
-
-def _side(x: Any, text: bool) -> str:
-    if isinstance(x, str):
-        return x
-    return text_sum(x) if text else latex_sum(x)
-
-
-def _align(rows: list[str]) -> str:
-    return "\\begin{align*}\n  " + " \\\\\n  ".join(rows) + "\n\\end{align*}\n"
-
-
-def render_latex_steps(
-    d: Derivation, steps: Sequence[Step], standalone: bool, sections: Sequence[Section]
-) -> str:
-    parts = []
-    for number, step in enumerate(steps, 1):
-        parts.append(f"\\subsection*{{{number}. {latex_text(step.title)}}}\n")
-        parts.append(_align([_broken_row(row) for row in step.rows]))
-        if step.note:
-            parts.append(f"({step.latex_note or latex_text(step.note)})\n")
-        parts.append("\n")
-    for section in sections:
-        parts.append(f"\\subsection*{{{latex_text(section.title)}}}\n")
-        if section.rows:
-            parts.append(
-                _align(
-                    [f"{_side(a, text=False)} &= {_side(b, text=False)}" for a, b in section.rows]
-                )
-            )
-        parts += [latex_text(note) + "\n" for note in section.text_notes]
-    body = "".join(parts)
-    if not standalone:
-        return f"% {d.system.name}: the derivation, step by step\n" + body
-    description = f"{latex_text(d.system.description)}\n\n" if d.system.description else ""
-    return (
-        "\\documentclass{article}\n"
-        "\\usepackage[utf8]{inputenc}\n"
-        "\\usepackage{amsmath}\n"
-        "\\usepackage{amssymb}\n"
-        "\\usepackage[margin=2cm]{geometry}\n"
-        "\\allowdisplaybreaks\n"
-        "\\begin{document}\n"
-        f"\\section*{{{latex_text(_heading(d))}: the derivation, step by step}}\n"
-        f"{description}{body}"
-        "\\end{document}\n"
-    )
-
-
-def render_markdown_steps(d: Derivation, steps: Sequence[Step], sections: Sequence[Section]) -> str:
-    parts = [f"# {_heading(d)}: the derivation, step by step", ""]
-    if d.system.description:
-        parts += [d.system.description.strip(), ""]
-    for number, step in enumerate(steps, 1):
-        parts += [f"## {number}. {step.title}", ""]
-        parts += ["$$\n\\begin{aligned}\n" + " \\\\\n".join(_latex_row(r) for r in step.rows)
-                  + "\n\\end{aligned}\n$$", ""]  # fmt: skip
-        if step.note:
-            parts += [f"({step.note})", ""]
-    for section in sections:
-        parts += [f"## {section.title}", ""]
-        if section.rows:
-            rows = [f"{_side(a, text=False)} &= {_side(b, text=False)}" for a, b in section.rows]
-            parts += ["$$\n\\begin{aligned}\n" + " \\\\\n".join(rows) + "\n\\end{aligned}\n$$", ""]
-        parts += [*section.text_notes, ""] if section.text_notes else []
-    return "\n".join(parts)
-
-
 def render_steps(
     d: Derivation,
     fmt: str,
@@ -485,18 +325,19 @@ def render_steps(
     standalone: bool = False,
     sections: Sequence[Section] = (),
     steps: Sequence[Step] | None = None,
+    width: float | None = None,
 ) -> str:
     """The transcript of ``d`` in ``fmt``; JSON is the derivation's JSON plus a ``steps`` key.
 
     ``steps`` is :func:`transcript` of ``d``, computed here if not given.
     """
     steps = transcript(d) if steps is None else steps
-    if fmt == "text":
-        return render_text_steps(d, steps, sections)
-    if fmt == "latex":
-        return render_latex_steps(d, steps, standalone, sections)
-    if fmt == "markdown":
-        return render_markdown_steps(d, steps, sections)
+    if fmt in ("text", "latex", "markdown"):
+        from .render import _printer
+
+        return str(
+            _printer(fmt, standalone, width).doprint(steps_document(d, steps, sections, fmt))
+        )
     if fmt == "json":
         section = Section("Steps", json={"steps": steps_json(steps)})
         return render(d, "json", sections=(*sections, section))

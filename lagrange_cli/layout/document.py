@@ -73,6 +73,6 @@ class Document:
     #: what follows the title in the LaTeX heading and comment ("the derivation, step by step")
     subtitle: str = ""
     comment: str = ""
-    #: text: a second heading line; steps number their blocks
-    numbered: bool = False
+    #: LaTeX: block titles as ``\\subsection*`` (the step-by-step transcript)
+    subsections: bool = False
     extra: dict[str, Any] = field(default_factory=dict)

@@ -147,6 +147,7 @@ class LatexPrinter(Printer):
     def _print_Document(self, doc: Document) -> str:
         self._style = Style(True, Context(frozenset(doc.coordinates), doc.time))
         self._used = self.used_names(doc)
+        self._subsections = doc.subsections
         body = "".join(self.block(b) for b in doc.blocks)
         if not self.standalone:
             return f"% {doc.name}: {doc.comment}\n" + body
@@ -214,6 +215,10 @@ class LatexPrinter(Printer):
         return "".join(parts)
 
     def heading(self, block: Block) -> str:
+        if self._subsections:
+            return f"\\subsection*{{{latex_escape(block.title)}}}\n"
+        if "$" in block.title:  # already LaTeX (a title with mathematics)
+            return f"\\noindent {block.title}:\n"
         return f"\\noindent {latex_escape(block.title)}:\n"
 
     def prose(self, note: Prose) -> str:
@@ -340,21 +345,25 @@ class LatexPrinter(Printer):
         if style.width(left) <= short and style.width(flat) <= self.line - column - equals:
             return [f"{left} &= {flat}"]
         name = label or left
+        if "_" in name:  # R_{\mathrm{top}} → (R_{\mathrm{top}})_{11}
+            name = f"({name})"
         out = []
         n, c = m.shape
         symmetric = n == c and m == m.T
         for i in range(n):
             for k in range(i if symmetric else 0, c):
                 index = f"{i + 1}{k + 1}" if max(n, c) < 10 else f"{i + 1},{k + 1}"
+                if c == 1:
+                    index = str(i + 1)
                 if m[i, k] == 0 and symmetric:
                     continue
                 out += self.place(f"{name}_{{{index}}}", style.box(m[i, k]), column, equals, short)
-        if symmetric:
-            out.append(
-                f"&\\quad \\text{{(symmetric; other entries 0)}}"
-                if any(m[i, k] == 0 for i in range(n) for k in range(i, c))
-                else "&\\quad \\text{(symmetric)}"
+        if symmetric and n > 1:
+            zero = any(m[i, k] == 0 for i in range(n) for k in range(i, c))
+            note = f"{name}_{{ki}} = {name}_{{ik}}" + (
+                "\\text{; the others are } 0" if zero else ""
             )
+            out.append(f"&\\quad \\text{{(}}{note}\\text{{)}}")
         return out
 
     def vector(
@@ -398,6 +407,7 @@ class MarkdownPrinter(LatexPrinter):
 
         self._style = Style(True, Context(frozenset(doc.coordinates), doc.time))
         self._used = self.used_names(doc)
+        self._subsections = doc.subsections
         parts = [f"# {doc.title or doc.name}" + (f": {doc.subtitle}" if doc.subtitle else ""), ""]
         if doc.description:
             parts += [doc.description.strip(), ""]

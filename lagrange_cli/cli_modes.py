@@ -18,8 +18,8 @@ from .cli import (
     display_name,
     emit,
     output_format,
-    output_width,
     output_options,
+    output_width,
     report_errors,
     warn,
 )

@@ -166,7 +166,7 @@ def _is_total_energy(d: Derivation) -> bool | None:
 # -- presentation -------------------------------------------------------------------------------
 def section(report: Report, d: Derivation, fmt: str) -> Any:
     """The conserved quantities as a :class:`render.Section` for output format ``fmt``."""
-    from .hamiltonian import show, show_name, style_of
+    from .hamiltonian import show_name, style_of
     from .render import Section, json_expr, unicode_name
 
     style = style_of(fmt)

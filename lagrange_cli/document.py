@@ -29,7 +29,5 @@ def document(
     if steps:
         from .steps import render_steps
 
-        return render_steps(
-            derivation, fmt, standalone=standalone, sections=sections, width=width
-        )
+        return render_steps(derivation, fmt, standalone=standalone, sections=sections, width=width)
     return render(derivation, fmt, standalone=standalone, sections=sections, width=width)

@@ -949,7 +949,6 @@ def sections(a: Analysis, fmt: str) -> list[Any]:
 
 
 def _equilibria_section(a: Analysis, style: str) -> Any:
-    from .hamiltonian import show
     from .render import Section, json_expr
 
     d = a.derivation

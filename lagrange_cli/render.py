@@ -18,9 +18,16 @@ from typing import Any
 import sympy as sp
 
 from . import forms
-from .layout import Block, Document, Eq, LatexPrinter, MarkdownPrinter, Parameter, Prose
-from .layout import TextPrinter
-from .layout.escape import latex_escape as _latex_escape
+from .layout import (
+    Block,
+    Document,
+    Eq,
+    LatexPrinter,
+    MarkdownPrinter,
+    Parameter,
+    Prose,
+    TextPrinter,
+)
 from .layout.math import Style
 from .layout.names import GREEK, latex_name, unicode_name
 from .mechanics import Derivation

@@ -14,7 +14,6 @@ the accelerations. :func:`transcript` computes the steps (pure: a derivation in,
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, TypeAlias
@@ -22,9 +21,9 @@ from typing import Any, TypeAlias
 import sympy as sp
 
 from . import rigid3d
-from .mechanics import Derivation
 from .layout import Block, Document, Eq, Prose
 from .layout.escape import latex_escape as latex_text  # plain text made safe for pdflatex
+from .mechanics import Derivation
 from .render import Section, json_expr, latex_name, render, section_block, shown, unicode_name
 from .rigid3d import short as tidy  # tidy, or a Pythagorean form where shorter
 

@@ -277,11 +277,14 @@ class Builder:
             number = sp.Mul(*[a for a in above if a.is_Number]) / sp.Mul(*below)
             rest = [a for a in above if not a.is_Number]
             return Prod((self.plain(number), *self.product(rest, flatten=True)))  # ½ m l²
-        numerator = self.product(above) if above else Leaf(sp.S.One)
-        return Frac(numerator, self.product(below))
+        numerator = self.product(above, bare=True) if above else Leaf(sp.S.One)
+        return Frac(numerator, self.product(below, bare=True))
 
-    def product(self, factors: list[sp.Expr], flatten: bool = False) -> Any:
-        """Factors in order; sums bracketed. ``flatten``: the tuple of boxes, not a box."""
+    def product(self, factors: list[sp.Expr], flatten: bool = False, bare: bool = False) -> Any:
+        """Factors in order; sums bracketed. ``flatten``: the tuple of boxes, not a box;
+        ``bare``: a lone sum unbracketed (a fraction's numerator or denominator)."""
+        if bare and len(factors) == 1 and factors[0].is_Add:
+            return self.build(factors[0])
         boxes = tuple(
             Group(self.build(f)) if f.is_Add else Leaf(f)
             for f in ordered_factors(factors, self.context)

@@ -64,10 +64,11 @@ _DELIMITER = {"(": 3.89, ")": 3.89, "[": 2.78, "]": 2.78, "|": 2.78, ".": 0.0,
               "\\{": 5.0, "\\}": 5.0, "\\|": 5.0, "\\lbrace": 5.0, "\\rbrace": 5.0}  # fmt: skip
 #: Growth of a delimiter with its size (\bigl … \Biggl), and of \left( around a tall formula.
 _SIZES = {"big": 1.2, "Big": 1.55, "bigg": 1.9, "Bigg": 2.3}
-SCRIPT = 0.7
-SCRIPTSCRIPT = 0.5
+SCRIPT = 0.8  # cmr7/cmmi7 are wider than 70 % of the 10 pt glyphs
+SCRIPTSCRIPT = 0.6
 MEDIUM, THICK, THIN = 2.22, 2.78, 1.67
-NULL_DELIMITER = 1.2  # \nulldelimiterspace on each side of a fraction
+NULL_DELIMITER = 1.2
+ITALIC_CORRECTION = 1.06  # an italic letter's width plus its italic correction, on average  # \nulldelimiterspace on each side of a fraction
 
 _TOKEN = re.compile(r"\\[A-Za-z]+|\\.|[{}^_&]|\s+|.", re.S)
 
@@ -179,7 +180,7 @@ class _Measure:
                 first = max(
                     first, self.group(scale * (SCRIPT if scale >= 1.0 else SCRIPTSCRIPT / SCRIPT))
                 )
-            return first + 0.5 * scale, "script"
+            return first + 0.5 * scale + 0.3, "script"
         if token == "{":
             return self.until("}", scale), "ord"
         if token == "&":
@@ -202,7 +203,7 @@ class _Measure:
             return 2.75 * scale, "script"
         if token.isdigit() or token in "./!?*":
             return _ROMAN.get(token, 5.0) * scale, "ord"
-        return _ITALIC.get(token, 5.5) * scale, "ord"
+        return _ITALIC.get(token, 5.5) * scale * ITALIC_CORRECTION, "ord"
 
     def text_atom(self, token: str, scale: float) -> tuple[float, str]:
         if token == "{":

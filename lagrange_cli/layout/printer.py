@@ -33,8 +33,8 @@ from .math import Box, Context, Frac, Style, Sum, Verbatim
 #: ``twocolumn``, and a ``beamer`` frame (307 pt at 11 pt, so 279 pt of 10 pt type).
 WIDTHS = {"article": 345.0, "twocolumn": 229.5, "beamer": 279.0}
 DEFAULT_WIDTH = WIDTHS["article"]
-#: The estimate of :mod:`.metrics` is taken with this margin (points kept free on each line).
-SAFETY = 6.0
+#: The estimate of :mod:`.metrics` is within a few per cent: this share of each line is kept free.
+SAFETY = 0.035
 QUAD = 10.0
 #: A left-hand side wider than this share of the line stands on a line of its own.
 LONG_LHS = 0.35
@@ -142,7 +142,7 @@ class LatexPrinter(Printer):
     @property
     def line(self) -> float:
         assert self.width is not None
-        return self.width - SAFETY
+        return self.width * (1 - SAFETY) - 2.0
 
     def _print_Document(self, doc: Document) -> str:
         self._style = Style(True, Context(frozenset(doc.coordinates), doc.time))
@@ -236,10 +236,13 @@ class LatexPrinter(Printer):
         lefts: list[tuple[Eq, str | None]] = []
         for row in block.rows:
             lefts.append((row, self.left(row)))
-        column = max(
-            [style.width(t) for _, t in lefts if t is not None and style.width(t) <= short],
-            default=0.0,
-        )
+        widths = []
+        for row, t in lefts:
+            if t is None:  # an equation expr = 0 sets its expression in the left column if short
+                t = style.flat(style.box(row.lhs, row.leading, row.split))
+            if style.width(t) <= short:
+                widths.append(style.width(t))
+        column = max(widths, default=0.0)
         equals = style.width("{}={}")
         out: list[str] = []
         named: dict[str, tuple[str, Box]] = {}
@@ -426,7 +429,12 @@ class MarkdownPrinter(LatexPrinter):
         return "\n".join(parts)
 
     def math(self, lines: list[str]) -> str:
-        if len(lines) == 1 and lines[0].count("&") == 1 and " &= " in lines[0]:
+        if (
+            len(lines) == 1
+            and lines[0].count("&") == 1
+            and " &= " in lines[0]
+            and not self._subsections
+        ):
             return "$$" + lines[0].replace(" &= ", " = ") + "$$"
         return "$$\n\\begin{aligned}\n" + " \\\\\n".join(lines) + "\n\\end{aligned}\n$$"
 

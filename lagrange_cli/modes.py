@@ -1062,6 +1062,11 @@ def _modes_section(a: Analysis, style: str) -> Any:
         about = ""
         if m.value is not None and symbolic and not m.omega_squared.is_Rational:
             about = _about(style).strip() + " " + _number(m.value, style)
+        if style == "text":  # text keeps the approximation beside the value
+            value, about = (
+                (show(value, style) if symbolic else value) + (" " + about if about else ""),
+                "",
+            )
         rows.append((_label(f"ω{sub}²", f"\\omega_{{{k}}}^{{2}}", style), value, about))
         if m.omega is not None and m.period is not None:
             w, T = _number(m.omega, style), _number(m.period, style)

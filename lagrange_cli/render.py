@@ -142,7 +142,12 @@ def _qdd_name(d: Derivation) -> str:
 
 
 def derivation_document(
-    d: Derivation, fmt: str, sections: Sequence[Section] = (), *, comment: str = ""
+    d: Derivation,
+    fmt: str,
+    sections: Sequence[Section] = (),
+    *,
+    comment: str = "",
+    width: float | None = None,
 ) -> Document:
     """The blocks of a derivation's output (Lagrangian, equations, accelerations, sections)."""
     s = d.system
@@ -159,7 +164,7 @@ def derivation_document(
         rows = tuple(eq(qdd, d.accelerations[q]) for q, qdd in zip(st.q, st.qdd, strict=True))
         blocks.append(Block("Accelerations", rows, name_denominators=True))
     else:
-        blocks.append(_mass_matrix_block(d, fmt))
+        blocks.append(_mass_matrix_block(d, fmt, width))
     for section in sections:
         if latex and fmt == "latex" and not section.rows:
             continue
@@ -177,7 +182,38 @@ def derivation_document(
     )
 
 
-def _mass_matrix_block(d: Derivation, fmt: str) -> Block:
+def _matrix_equation(d: Derivation) -> tuple[str, str] | None:
+    r"""``M q̈ = F (+ Aᵀ λ)`` as ``pmatrix`` LaTeX: the two sides of one row."""
+    style = Style(True)
+
+    def column(items: Sequence[str]) -> str:
+        return "\\begin{pmatrix} " + " \\\\ ".join(items) + " \\end{pmatrix}"
+
+    n = d.state.n
+    show = lambda x: style.expr(shown(x))  # noqa: E731
+    rows = [" & ".join(show(d.mass_matrix[i, k]) for k in range(n)) for i in range(n)]
+    lhs = column(rows) + " " + column([latex_name(a.name) for a in d.state.qdd])
+    rhs = column([show(f) for f in d.forcing])
+    if d.multipliers:
+        k = len(d.multipliers)
+        transposed = [
+            " & ".join(show(d.constraint_jacobian[j, i]) for j in range(k)) for i in range(n)
+        ]
+        rhs += (
+            " + " + column(transposed) + " " + column([latex_name(m.name) for m in d.multipliers])
+        )
+    return lhs, rhs
+
+
+def _fits(equation: tuple[str, str], width: float | None) -> bool:
+    from .layout.metrics import latex_width
+    from .layout.printer import DEFAULT_WIDTH, SAFETY
+
+    line = (width or DEFAULT_WIDTH) * (1 - SAFETY) - 2.0
+    return latex_width(equation[0] + " = " + equation[1]) <= line
+
+
+def _mass_matrix_block(d: Derivation, fmt: str, width: float | None = None) -> Block:
     """``M q̈ = F (+ Aᵀ λ)``: the matrix equation with ``--form mass-matrix`` (entry by entry
     where it does not fit), else the non-zero entries of M and F."""
     st = d.state
@@ -193,11 +229,15 @@ def _mass_matrix_block(d: Derivation, fmt: str) -> Block:
         title = "Mass-matrix form"
         rows = []
     matrix_form = d.solve_status == "not requested" and fmt != "text"
-    if matrix_form:  # the matrices, each entry by entry where it does not fit
-        rows.append(eq("M", sp.ImmutableMatrix(d.mass_matrix), label="M"))
-        rows.append(eq("F", sp.ImmutableMatrix(n, 1, list(d.forcing)), label="F"))
-        if d.multipliers:
-            rows.append(eq("A", sp.ImmutableMatrix(d.constraint_jacobian), label="A"))
+    if matrix_form:  # M q̈ = F as matrices where it fits the line, else entry by entry
+        equation = _matrix_equation(d)
+        if equation is not None and _fits(equation, width):
+            rows.append(Eq(*equation))
+        else:
+            rows.append(eq("M", sp.ImmutableMatrix(d.mass_matrix), label="M"))
+            rows.append(eq("F", sp.ImmutableMatrix(n, 1, list(d.forcing)), label="F"))
+            if d.multipliers:
+                rows.append(eq("A", sp.ImmutableMatrix(d.constraint_jacobian), label="A"))
     else:
         for i in range(n):
             for k in range(i, n):
@@ -233,14 +273,15 @@ def render_latex(
     sections: Sequence[Section] = (),
     width: float | None = None,
 ) -> str:
-    doc = derivation_document(d, "latex", sections)
+    doc = derivation_document(d, "latex", sections, width=width)
     return _printer("latex", standalone, width).doprint(doc)
 
 
 def render_markdown(
     d: Derivation, sections: Sequence[Section] = (), width: float | None = None
 ) -> str:
-    return _printer("markdown", False, width).doprint(derivation_document(d, "markdown", sections))
+    doc = derivation_document(d, "markdown", sections, width=width)
+    return _printer("markdown", False, width).doprint(doc)
 
 
 def to_json_dict(d: Derivation) -> dict[str, Any]:

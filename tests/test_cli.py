@@ -56,9 +56,9 @@ def test_text_is_the_default_and_uses_dots() -> None:
     code, out, err = run("derive", ELASTIC)
     assert code == 0, err
     assert err == ""
-    assert "  l̈ = g·cos(θ) − k·l/m + l·θ̇²" in out
-    assert "  θ̈ = −(g·sin(θ) + 2·l̇·θ̇)/l" in out
-    assert "  m·l̈ − l·m·θ̇² − g·m·cos(θ) + k·l = 0" in out
+    assert "  l̈ = l·θ̇² + g·cos(θ) − k·l/m" in out
+    assert "  θ̈ = −(2·l̇·θ̇ + g·sin(θ))/l" in out
+    assert "  m·l̈ − m·l·θ̇² − m·g·cos(θ) + k·l = 0" in out
     assert "  l·θ̈ + 2·l̇·θ̇ + g·sin(θ) = 0" in out
 
 
@@ -68,7 +68,7 @@ def test_latex_flag_equals_format_latex() -> None:
     assert a == b
     assert "\\begin{align*}" in a
     assert (
-        "\\ddot{l} &= g \\cos{\\left(\\theta \\right)} - \\frac{k l}{m} + l \\dot{\\theta}^{2}" in a
+        "\\ddot{l} &= l \\dot{\\theta}^{2} + g \\cos\\theta - \\frac{k l}{m}" in a
     )
     assert "\\frac{\\partial}{\\partial t}" not in a
 
@@ -186,7 +186,7 @@ def test_solve_never_gives_the_mass_matrix_form() -> None:
     assert code == 0
     assert "Mass-matrix form" in out
     assert "  M11 = m" in out
-    assert "  M22 = l²·m" in out
+    assert "  M22 = m·l²" in out
 
 
 def test_internal_error_is_exit_3_one_line(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -171,11 +171,13 @@ def test_conserved_quantities_in_every_format() -> None:
     path = str(ROOT / "systems" / "spherical_pendulum.yaml")
     runner = CliRunner()
     text = runner.invoke(main, ["derive", path]).stdout
-    assert "\nConserved quantities\n  p_φ = l²·m·φ̇·sin(θ)²\n" in text
+    assert "\nConserved quantities\n  p_φ = m·l²·φ̇·sin(θ)²\n" in text
     assert "  p_φ: φ is cyclic: L does not depend on φ and no force acts on it\n" in text
     latex = runner.invoke(main, ["derive", path, "--latex"]).stdout
-    assert "\\intertext{Conserved quantities:}" in latex
-    assert "\\qquad \\text{(}\\phi\\text{ cyclic)}" in latex
+    assert "\\noindent Conserved quantities:\n" in latex
+    # the reason on a line of its own, not after \qquad
+    assert "p_{\\phi} &= m l^{2} \\dot{\\phi} \\sin^{2}\\theta \\\\\n  &\\quad \\text{(}\\phi\\text{ cyclic)}" in latex
+    assert "\\qquad" not in latex
     markdown = runner.invoke(main, ["derive", path, "--format", "markdown"]).stdout
     assert "## Conserved quantities" in markdown
     data = json.loads(runner.invoke(main, ["derive", path, "--format", "json"]).stdout)

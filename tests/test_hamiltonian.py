@@ -210,10 +210,10 @@ def test_cli_hamiltonian_in_every_format() -> None:
     path = str(ROOT / "systems" / "spherical_pendulum.yaml")
     text = _run("derive", path, "--hamiltonian")
     assert text.exit_code == 0, text.output
-    assert "Hamiltonian\n  p_θ = l²·m·θ̇\n" in text.stdout
+    assert "Hamiltonian\n  p_θ = m·l²·θ̇\n" in text.stdout
     assert "\n  p\u0307_φ = 0\n" in text.stdout  # ṗ as p and a combining dot
     latex = _run("derive", path, "--hamiltonian", "--latex")
-    assert "p_{\\phi} &= l^{2} m \\dot{\\phi} \\sin^{2}{\\left(\\theta \\right)}" in latex.stdout
+    assert "p_{\\phi} &= m l^{2} \\dot{\\phi} \\sin^{2}\\theta" in latex.stdout
     assert "\\dot{p}_{\\theta} &=" in latex.stdout
     markdown = _run("derive", path, "--hamiltonian", "--format", "markdown")
     assert "## Hamiltonian" in markdown.stdout
@@ -254,10 +254,10 @@ def test_cli_mass_matrix_form() -> None:
     latex = _run("derive", path, "--form", "mass-matrix", "--latex")
     assert latex.exit_code == 0
     assert (
-        "\\begin{pmatrix} m & 0 \\\\ 0 & l^{2} m \\end{pmatrix}"
+        "\\begin{pmatrix} m & 0 \\\\ 0 & m l^{2} \\end{pmatrix}"
         " \\begin{pmatrix} \\ddot{l} \\\\ \\ddot{\\theta} \\end{pmatrix} &= \\begin{pmatrix}"
     ) in latex.stdout
-    assert "\\intertext{Accelerations:}" not in latex.stdout
+    assert "Accelerations:" not in latex.stdout
     data = json.loads(_run("derive", path, "--form", "mass-matrix", "--format", "json").stdout)
     assert data["accelerations"] is None and data["solve_status"] == "not requested"
     assert data["mass_matrix"] == [["m", "0"], ["0", "l**2*m"]]

@@ -268,8 +268,8 @@ def test_every_example_in_every_format(path: Path) -> None:
     for fmt in ("text", "markdown"):
         assert "Normal modes" in render(d, fmt, sections=sections(a, fmt))
     latex = render(d, "latex", sections=sections(a, "latex"))
-    assert "\\intertext{Equilibria:}" in latex  # LaTeX shows the sections that have rows
-    assert ("\\intertext{Normal modes:}" in latex) == bool(a.modes)
+    assert "\\noindent Equilibria:\n" in latex  # LaTeX shows the sections that have rows
+    assert ("\\noindent Normal modes:\n" in latex) == bool(a.modes)
     data = json.loads(render(d, "json", sections=sections(a, "json")))
     assert {"equilibria", "linearization", "normal_modes", "modes_notes"} <= set(data)
     for mode in data["normal_modes"]:
@@ -288,12 +288,12 @@ def test_cli_about_and_set() -> None:
     assert omegas == pytest.approx([9.81 / (1.0 + 9.81 / 50), 50.0], rel=1e-10)
     text = _run(path)
     assert text.exit_code == 0
-    assert "\nLinearization about (l, θ) = (g·m/k + l₀, 0) ≈ (1.24525, 0)\n" in text.stdout
+    assert "\nLinearization about (l, θ) = (m·g/k + l₀, 0) ≈ (1.24525, 0)\n" in text.stdout
     assert "  ω₂² = k/m ≈ 40\n  ω₂ = 6.32456 rad/s   (period T₂ = 0.993459 s)\n" in text.stdout
     latex = _run(path, "--latex")
     assert "M_{0} \\delta\\ddot{q} + K_{0} \\delta q &= 0" in latex.stdout
     assert (
-        "\\begin{pmatrix} k & 0 \\\\ 0 & g m \\left(\\frac{g m}{k} + l_{0}\\right)" in latex.stdout
+        "\\begin{pmatrix} k & 0 \\\\ 0 & \\left(\\frac{m g}{k} + l_{0}\\right) m g" in latex.stdout
     )
 
 
@@ -307,7 +307,7 @@ def test_cli_errors() -> None:
     ]
     off = _run(path, "--about", "theta=0,l=l0")
     assert off.exit_code == 2
-    assert "not an equilibrium: the generalized force on l at rest is g·m, not 0" in off.stderr
+    assert "not an equilibrium: the generalized force on l at rest is m·g, not 0" in off.stderr
     missing = _run(path, "--about", "theta=0")
     assert missing.exit_code == 2 and "give a value for l too" in missing.stderr
     unknown = _run(path, "--set", "kk=3")

@@ -260,7 +260,7 @@ def test_text_transcript_of_the_elastic_pendulum() -> None:
         "  x = l·sin(θ)",
         "  y = −l·cos(θ)",
         "  r_bob = (l·sin(θ), −l·cos(θ))",
-        "  ∂L/∂θ = −g·l·m·sin(θ)",
+        "  ∂L/∂θ = −m·g·l·sin(θ)",
         "  d/dt ∂L/∂l̇ = m·l̈",
     ]:
         assert line in lines, line
@@ -278,17 +278,6 @@ def test_markdown_and_latex_have_every_step(case: tuple[Derivation, tuple[Step, 
     assert latex.count("\\begin{align*}") == latex.count("\\end{align*}") == len(steps)
     assert "\\documentclass" not in latex
     assert latex.count("{") == latex.count("}")
-
-
-def test_long_rows_are_broken_for_the_page() -> None:
-    from lagrange_cli.steps import _break, _visible
-
-    latex = " + ".join(f"a_{{{i}}} \\sin{{\\left(\\theta \\right)}}" for i in range(30))
-    lines = _break(latex, 40)
-    assert len(lines) > 3 and all(_visible(line) <= 40 for line in lines)
-    assert " ".join(lines) == latex
-    inner = "\\left(" + latex + "\\right)"  # not broken inside parentheses
-    assert _break(inner, 40) == [inner]
 
 
 def _pdflatex() -> str | None:

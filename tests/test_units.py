@@ -494,7 +494,7 @@ def test_latex_standalone_parameter_table(tmp_path: Path) -> None:
     path = write(tmp_path, ELASTIC)
     result = CliRunner().invoke(main, ["derive", path, "--latex", "--standalone"])
     assert result.exit_code == 0, result.stderr
-    assert "\\begin{tabular}{llll}" in result.stdout
+    assert "\\begin{tabular}{lllp{" in result.stdout  # the description wraps to the room left
     assert "$g$ & 9.81 & $\\mathrm{m/s^{2}}$ &  \\\\" in result.stdout
 
 

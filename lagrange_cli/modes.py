@@ -1009,6 +1009,7 @@ def _linear_section(a: Analysis, style: str) -> Any:
     q = a.derivation.state.q
     lhs, rhs = _point(chosen, q, style)
     damped = any(x != 0 for x in a.C0)
+    rows: list[Any]
     if style == "text":
         title = f"Linearization about {lhs} = {rhs}"
         equation = "M₀·δq̈ + " + ("C₀·δq̇ + " if damped else "") + "K₀·δq"

@@ -55,9 +55,10 @@ JSON_FORMAT_VERSION = 1
 class Section:
     """An extra block of results (the Hamiltonian, conserved quantities, modes, …) that a
     feature adds to every format. ``rows`` are ``(lhs, rhs)`` pairs of SymPy expressions or
-    strings (strings are printed as they are, in the section's format; a remark is an aside set
-    on a line of its own); ``text_notes`` are prose (strings or :class:`layout.Prose`); ``json`` is merged into the JSON object (new keys
-    only: the contract never changes a key)."""
+    strings (strings are printed as they are, in the section's format), ``(lhs, rhs, remark)``
+    triples (a remark is an aside set on a line of its own) or :class:`layout.Eq` rows;
+    ``text_notes`` are prose (strings or :class:`layout.Prose`); ``json`` is merged into the
+    JSON object (new keys only: the contract never changes a key)."""
 
     title: str
     #: ``(lhs, rhs)`` pairs, ``(lhs, rhs, remark)`` triples or :class:`layout.Eq` rows
@@ -190,7 +191,10 @@ def _matrix_equation(d: Derivation) -> tuple[str, str] | None:
         return "\\begin{pmatrix} " + " \\\\ ".join(items) + " \\end{pmatrix}"
 
     n = d.state.n
-    show = lambda x: style.expr(shown(x))  # noqa: E731
+
+    def show(x: Any) -> str:
+        return style.expr(shown(x))
+
     rows = [" & ".join(show(d.mass_matrix[i, k]) for k in range(n)) for i in range(n)]
     lhs = column(rows) + " " + column([latex_name(a.name) for a in d.state.qdd])
     rhs = column([show(f) for f in d.forcing])
@@ -248,12 +252,12 @@ def _mass_matrix_block(d: Derivation, fmt: str, width: float | None = None) -> B
         for i, f in enumerate(d.forcing):
             rows.append(eq(f"F{i + 1}" if fmt == "text" else f"F_{{{i + 1}}}", f))
     if fmt == "latex":
-        equation = "M \\ddot{q} = F" + (" + A^{\\mathsf{T}} \\lambda" if d.multipliers else "")
-        title = f"Mass-matrix form ${equation}$, with $q = ({qs})$"
+        form = "M \\ddot{q} = F" + (" + A^{\\mathsf{T}} \\lambda" if d.multipliers else "")
+        title = f"Mass-matrix form ${form}$, with $q = ({qs})$"
     return Block(title, tuple(rows))
 
 
-def _printer(fmt: str, standalone: bool, width: float | None) -> Any:
+def _printer(fmt: str, standalone: bool, width: float | None) -> TextPrinter | LatexPrinter:
     if fmt == "text":
         return TextPrinter(int(width) if width else None)
     if fmt == "latex":

@@ -261,7 +261,7 @@ def steps_document(
     latex = fmt != "text"
     blocks = []
     for number, step in enumerate(steps, 1):
-        notes = ()
+        notes: tuple[Prose, ...] = ()
         if step.note:
             notes = (Prose(f"({step.note})", f"({step.latex_note or latex_text(step.note)})"),)
         rows = tuple(_eq(r, latex) for r in step.rows)

@@ -67,9 +67,7 @@ def test_latex_flag_equals_format_latex() -> None:
     _, b, _ = run("derive", ELASTIC, "--format", "latex")
     assert a == b
     assert "\\begin{align*}" in a
-    assert (
-        "\\ddot{l} &= l \\dot{\\theta}^{2} + g \\cos\\theta - \\frac{k l}{m}" in a
-    )
+    assert "\\ddot{l} &= l \\dot{\\theta}^{2} + g \\cos\\theta - \\frac{k l}{m}" in a
     assert "\\frac{\\partial}{\\partial t}" not in a
 
 

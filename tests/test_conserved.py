@@ -176,7 +176,8 @@ def test_conserved_quantities_in_every_format() -> None:
     latex = runner.invoke(main, ["derive", path, "--latex"]).stdout
     assert "\\noindent Conserved quantities:\n" in latex
     # the reason on a line of its own, not after \qquad
-    assert "p_{\\phi} &= m l^{2} \\dot{\\phi} \\sin^{2}\\theta \\\\\n  &\\quad \\text{(}\\phi\\text{ cyclic)}" in latex
+    row = "p_{\\phi} &= m l^{2} \\dot{\\phi} \\sin^{2}\\theta \\\\\n"
+    assert row + "  &\\quad \\text{(}\\phi\\text{ cyclic)}" in latex
     assert "\\qquad" not in latex
     markdown = runner.invoke(main, ["derive", path, "--format", "markdown"]).stdout
     assert "## Conserved quantities" in markdown

@@ -13,7 +13,7 @@ from lagrange_cli.layout.metrics import latex_width, text_width
 
 a, b, c, d, x, y = sp.symbols("a b c d x y")
 theta, theta1, theta2 = sp.symbols("theta theta_1 theta_2")
-m, l, g = sp.symbols("m l g")
+m, l, g = sp.symbols("m l g")  # noqa: E741
 theta_dot, theta_ddot = sp.symbols("theta_dot theta_ddot")
 
 
@@ -129,5 +129,5 @@ def test_escaping_for_latex() -> None:
     assert latex_escape("p_phi") == "p\\_phi"
     assert latex_escape("a | b") == "a \\textbar{} b"
     assert latex_escape("50% & #1 $ ~ ^ \\ {x}") == (
-        "50\\% \\& \\#1 \\$ \\~{} \\^{} \\textbackslash{} \\{x\\}"
+        "50\\% \\& \\#1 \\$ \\textasciitilde{} \\textasciicircum{} \\textbackslash{} \\{x\\}"
     )

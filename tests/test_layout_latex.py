@@ -19,13 +19,13 @@ import pytest
 import sympy as sp
 
 sys.path.insert(0, str(Path(__file__).parent))
-from latex_check import standalone_body, widest_overfull  # noqa: E402
+from latex_check import standalone_body, widest_overfull
 
-from lagrange_cli.document import document  # noqa: E402
-from lagrange_cli.errors import InputError  # noqa: E402
-from lagrange_cli.layout.names import unicode_name  # noqa: E402
-from lagrange_cli.mechanics import Derivation, derive  # noqa: E402
-from lagrange_cli.model import load_system  # noqa: E402
+from lagrange_cli.document import document
+from lagrange_cli.errors import InputError
+from lagrange_cli.layout.names import unicode_name
+from lagrange_cli.mechanics import Derivation, derive
+from lagrange_cli.model import load_system
 
 ROOT = Path(__file__).resolve().parent.parent
 SYSTEMS = sorted(p.stem for p in (ROOT / "systems").glob("*.yaml"))
@@ -36,7 +36,9 @@ pytestmark = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="needs 
 
 @functools.cache
 def derivation(name: str, mass_matrix: bool = False) -> Derivation:
-    return derive(load_system(ROOT / "systems" / f"{name}.yaml"), solve="never" if mass_matrix else "auto")
+    return derive(
+        load_system(ROOT / "systems" / f"{name}.yaml"), solve="never" if mass_matrix else "auto"
+    )
 
 
 def output(name: str, variant: str, standalone: bool, width: float | None = None) -> str | None:
@@ -49,7 +51,9 @@ def output(name: str, variant: str, standalone: bool, width: float | None = None
             analysis = analyse(d)
         except InputError:  # constrained coordinates: modes does not apply
             return None
-        return render(d, "latex", standalone=standalone, sections=sections(analysis, "latex"), width=width)
+        return render(
+            d, "latex", standalone=standalone, sections=sections(analysis, "latex"), width=width
+        )
     return document(
         d,
         "latex",
@@ -97,7 +101,9 @@ def parse_text(text: str, symbols: dict[str, sp.Symbol]) -> sp.Expr:
     names = sorted(symbols, key=len, reverse=True)
     for k, shown in enumerate(names):
         text = text.replace(shown, f" S{k}_ ")
-    text = re.sub(r"[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: "**" + "".join(_SUPERSCRIPTS[c] for c in m.group(0)), text)
+    text = re.sub(
+        r"[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: "**" + "".join(_SUPERSCRIPTS[c] for c in m.group(0)), text
+    )
     text = text.replace("·", "*").replace("−", "-").replace("^", "**").replace("π", "pi")
     local = {f"S{k}_": symbols[shown] for k, shown in enumerate(names)}
     return sp.parse_expr(text, local_dict=local)
@@ -116,14 +122,18 @@ def test_the_laid_out_values_are_the_derivation(name: str) -> None:
     rng = random.Random(name)
     point = {s: sp.Float(rng.uniform(0.3, 1.7)) for s in symbols.values()}
     rows = dict(
-        line[2:].split(" = ", 1) for line in text.splitlines() if line.startswith("  ") and " = " in line
+        line[2:].split(" = ", 1)
+        for line in text.splitlines()
+        if line.startswith("  ") and " = " in line
     )
     checked = 0
     if d.accelerations is not None:
         for q, qdd in zip(d.state.q, d.state.qdd, strict=True):
             shown = parse_text(rows[unicode_name(qdd.name)], symbols)
             expected = d.accelerations[q].xreplace(point)
-            assert complex(shown.xreplace(point)) == pytest.approx(complex(expected), rel=1e-9, abs=1e-9)
+            assert complex(shown.xreplace(point)) == pytest.approx(
+                complex(expected), rel=1e-9, abs=1e-9
+            )
             checked += 1
     else:
         n = d.state.n
@@ -133,7 +143,9 @@ def test_the_laid_out_values_are_the_derivation(name: str) -> None:
                 if d.mass_matrix[i, k] != 0:
                     shown = parse_text(rows[key], symbols)
                     expected = d.mass_matrix[i, k].xreplace(point)
-                    assert complex(shown.xreplace(point)) == pytest.approx(complex(expected), rel=1e-9)
+                    assert complex(shown.xreplace(point)) == pytest.approx(
+                        complex(expected), rel=1e-9
+                    )
                     checked += 1
             shown = parse_text(rows[f"F{i + 1}"], symbols)
             assert complex(shown.xreplace(point)) == pytest.approx(

@@ -8,7 +8,8 @@ from .names import GREEK_UNICODE, LATEX_GREEK_UPPER
 
 _LATEX_TEXT = {
     "\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "#": r"\#",
-    "_": r"\_", "%": r"\%", "^": r"\^{}", "~": r"\~{}", "<": r"\textless{}", ">": r"\textgreater{}",
+    "_": r"\_", "%": r"\%", "^": r"\textasciicircum{}", "~": r"\textasciitilde{}",
+    "<": r"\textless{}", ">": r"\textgreater{}",
     "|": r"\textbar{}", "·": r"$\cdot$", "−": "-", "–": "--", "—": "---", "×": r"$\times$",
     "²": r"$^2$", "³": r"$^3$", "≤": r"$\le$", "≥": r"$\ge$", "≈": r"$\approx$", "°": r"$^\circ$",
     "’": "'", "‘": "`", "“": "``", "”": "''", "…": r"\ldots{}", "→": r"$\to$", "≠": r"$\neq$",

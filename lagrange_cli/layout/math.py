@@ -272,7 +272,7 @@ class Builder:
             return Leaf(expr)
         above, below = _split_fraction(expr)
         if not below:
-            return self.product(above)
+            return self.product(above)  # type: ignore[no-any-return]
         if self.latex and all(b.is_Integer for b in below) and any(not a.is_Number for a in above):
             number = sp.Mul(*[a for a in above if a.is_Number]) / sp.Mul(*below)
             rest = [a for a in above if not a.is_Number]
@@ -304,6 +304,7 @@ class _Latex(LatexPrinter):  # type: ignore[misc]
     def __init__(self, context: Context):
         super().__init__({"mul_symbol": None})
         self.context = context
+        self._memo: dict[int, tuple[Box, str]] = {}
         self.builder = Builder(True, context)
 
     def _print_Symbol(self, expr: sp.Symbol, style: str = "plain") -> str:
@@ -331,10 +332,19 @@ class _Latex(LatexPrinter):  # type: ignore[misc]
         (arg,) = expr.args
         inner = self._print(arg)
         if isinstance(arg, sp.Symbol):
-            return head + (" " if inner[:1].isalnum() else "") + inner
-        return head + self._add_parens(inner)
+            return str(head + (" " if inner[:1].isalnum() else "") + inner)
+        return str(head + self._add_parens(inner))
 
     def flat(self, box: Box) -> str:
+        key = id(box)
+        hit = self._memo.get(key)
+        if hit is not None and hit[0] is box:
+            return hit[1]
+        text = self._flat(box)
+        self._memo[key] = (box, text)
+        return text
+
+    def _flat(self, box: Box) -> str:
         if isinstance(box, Verbatim):
             return box.text
         if isinstance(box, Leaf):
@@ -430,6 +440,8 @@ class Style:
         self.context = context or Context()
         self.printer: Any = _Latex(self.context) if latex else _Text(self.context)
         self.builder = self.printer.builder
+        self._flat: dict[int, tuple[Box, str]] = {}
+        self._widths: dict[str, float] = {}
 
     def box(
         self, expr: Any, leading: tuple[sp.Symbol, ...] = (), split: tuple[sp.Symbol, ...] = ()
@@ -437,8 +449,15 @@ class Style:
         return self.builder.build(expr, leading, split)
 
     def flat(self, box: Box) -> str:
+        """``box`` on one line (memoized: the breaker asks for a subtree's text at each level)."""
+        key = id(box)
+        hit = self._flat.get(key)
+        if hit is not None and hit[0] is box:
+            return hit[1]
         text = self.printer.flat(box)
-        return text if self.latex or isinstance(box, Verbatim) else unicode_text(text)
+        text = text if self.latex or isinstance(box, Verbatim) else unicode_text(text)
+        self._flat[key] = (box, text)
+        return text
 
     def expr(self, expr: Any) -> str:
         """``expr`` printed flat (no reading order)."""
@@ -452,7 +471,10 @@ class Style:
         if self.latex:
             from .metrics import latex_width
 
-            return latex_width(text)
+            width = self._widths.get(text)
+            if width is None:
+                width = self._widths[text] = latex_width(text)
+            return width
         import unicodedata
 
         return float(sum(1 for c in text if not unicodedata.combining(c)))

@@ -67,8 +67,8 @@ _SIZES = {"big": 1.2, "Big": 1.55, "bigg": 1.9, "Bigg": 2.3}
 SCRIPT = 0.8  # cmr7/cmmi7 are wider than 70 % of the 10 pt glyphs
 SCRIPTSCRIPT = 0.6
 MEDIUM, THICK, THIN = 2.22, 2.78, 1.67
-NULL_DELIMITER = 1.2
-ITALIC_CORRECTION = 1.06  # an italic letter's width plus its italic correction, on average  # \nulldelimiterspace on each side of a fraction
+NULL_DELIMITER = 1.2  # \nulldelimiterspace on each side of a fraction
+ITALIC_CORRECTION = 1.06  # an italic letter's width plus its italic correction, on average
 
 _TOKEN = re.compile(r"\\[A-Za-z]+|\\.|[{}^_&]|\s+|.", re.S)
 

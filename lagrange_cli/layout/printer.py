@@ -41,7 +41,8 @@ LONG_LHS = 0.35
 
 
 def parse_width(value: str) -> float:
-    """``--width``: points (``300``, ``300pt``) or a name (``article``, ``twocolumn``, ``beamer``)."""
+    """``--width``: points (``300``, ``300pt``) or a name (``article``, ``twocolumn``,
+    ``beamer``)."""
     text = value.strip().lower()
     if text in WIDTHS:
         return WIDTHS[text]
@@ -236,10 +237,18 @@ class LatexPrinter(Printer):
         lefts: list[tuple[Eq, str | None]] = []
         for row in block.rows:
             lefts.append((row, self.left(row)))
+        equations = {
+            id(r): style.flat(style.box(r.lhs, r.leading, r.split)) for r, t in lefts if t is None
+        }
+        # equations expr = 0 all start at the alignment point once one of them is long;
+        # otherwise each sets its expression in the left column, before "= 0"
+        self._long_equations = any(style.width(t) > short for t in equations.values())
         widths = []
         for row, t in lefts:
-            if t is None:  # an equation expr = 0 sets its expression in the left column if short
-                t = style.flat(style.box(row.lhs, row.leading, row.split))
+            if t is None:
+                if self._long_equations:
+                    continue
+                t = equations[id(row)]
             if style.width(t) <= short:
                 widths.append(style.width(t))
         column = max(widths, default=0.0)
@@ -278,7 +287,7 @@ class LatexPrinter(Printer):
         if left is None:  # an equation expr = 0
             box = style.box(row.lhs, row.leading, row.split)
             flat = style.flat(box)
-            if style.width(flat) <= short:
+            if not self._long_equations:
                 return [f"{flat} &= 0", *remark]
             breaker = Breaker(style, self.line - column, QUAD)
             lines = breaker.lines(box, breaker.width - style.width("{}=0"))

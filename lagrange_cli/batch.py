@@ -474,7 +474,7 @@ def all_tex(entries: Sequence[tuple[Job, Mapping[str, Any]]]) -> str:
         "\\usepackage[utf8]{inputenc}",
         "\\usepackage[T1]{fontenc}",
         "\\usepackage{amsmath}",
-        "\\usepackage[margin=2cm]{geometry}",
+        "\\usepackage{amssymb}",  # the text width of article: what the fragments are laid out for
         "\\allowdisplaybreaks",
         "\\begin{document}",
     ]

@@ -62,8 +62,8 @@ def test_a_long_sum_breaks_before_its_operators() -> None:
         (1, "+ a_{6} \\sin x_{6} + a_{7} \\sin x_{7}"),
         (1, "+ a_{8} \\sin x_{8}"),
     ]
-    for level, text in lines:
-        assert breaker.measure(text, level) <= breaker.room(level, 140.0)
+    for k, (level, text) in enumerate(lines):
+        assert breaker.measure(text) <= (140.0 if k == 0 else breaker.room(level))
 
 
 def test_a_long_fraction_becomes_a_prefactor_times_a_bracket() -> None:
@@ -84,8 +84,8 @@ def test_a_long_product_breaks_between_factors() -> None:
     lines = Breaker(style, 120.0, 10.0).lines(style.box(s1 * s2 * x), 110.0)
     assert lines == [
         (0, "(a_{1} + a_{2} + a_{3} + a_{4} + a_{5})"),
-        (1, "\\times (b_{1} + b_{2} + b_{3} + b_{4} + b_{5})"),
-        (1, "\\times x"),
+        (1, "\\times \\Bigl( b_{1} + b_{2} + b_{3} + b_{4}"),
+        (2, "+ b_{5} \\Bigr) x"),
     ]
 
 

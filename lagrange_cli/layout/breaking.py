@@ -25,29 +25,30 @@ Line = tuple[int, str]
 
 @dataclass
 class Breaker:
-    """Lines of at most ``width`` (points, or characters for text) for boxes in ``style``.
-
-    ``first``: room on the first line; ``indent``: the room a continuation level takes.
-    """
+    """Lines for boxes in ``style``: a continuation line at level k has ``width − k·indent``
+    room (points, or characters for text); the first line's room is given to :meth:`lines`."""
 
     style: Style
     width: float
     indent: float
 
-    def room(self, level: int, first: float) -> float:
-        return first if level == 0 else self.width - self.indent * level
+    def room(self, level: int) -> float:
+        """The room of a continuation line at ``level``."""
+        return self.width - self.indent * level
 
-    def measure(self, text: str, level: int) -> float:
-        # A continuation line starts with an operator set as binary (amsmath puts {} first).
-        return self.style.width("{}" + text if self.style.latex and level else text)
+    def measure(self, text: str) -> float:
+        # A line may start with an operator, set as binary (amsmath puts {} first in a cell).
+        return self.style.width("{}" + text if self.style.latex else text)
 
-    def fits(self, text: str, level: int, first: float) -> bool:
-        return self.measure(text, level) <= self.room(level, first)
+    def operator(self, op: str) -> float:
+        """The width an operator adds in front of a term (with its spaces)."""
+        return self.style.width("{}" + op + "{}") if self.style.latex else len(op) + 1
 
     def lines(self, box: Box, first: float, level: int = 0) -> list[Line]:
-        """``box`` broken into lines; the first has ``first`` room at ``level``."""
+        """``box`` broken into lines: the first has ``first`` room at ``level``, the others are
+        continuations at ``level + 1`` (deeper inside brackets)."""
         flat = self.style.flat(box)
-        if self.fits(flat, level, first):
+        if self.measure(flat) <= first:
             return [(level, flat)]
         if isinstance(box, Sum) and len(box.terms) > 1:
             return self._sum(box, first, level)
@@ -71,15 +72,14 @@ class Breaker:
 
     def _prefixed(self, prefix: str, box: Box, first: float, level: int) -> list[Line]:
         head = f"{prefix} " if self.style.latex else prefix
-        out = self.lines(box, self.room(level, first) - self.style.width(head), level)
+        out = self.lines(box, first - self.style.width(head), level)
         return [(out[0][0], head + out[0][1]), *out[1:]]
 
     def _sum(self, box: Sum, first: float, level: int) -> list[Line]:
         """Terms packed greedily; a term too long for a line of its own is broken itself."""
         minus = "-" if self.style.latex else "−"
         out: list[Line] = []
-        current = ""
-        current_level = level
+        current, current_level, room = "", level, first
         for k, (negative, term) in enumerate(box.terms):
             text = self.style.flat(term)
             if k == 0:
@@ -87,22 +87,23 @@ class Breaker:
             else:
                 piece = f"{minus if negative else '+'} {text}"
             joined = f"{current} {piece}" if current else piece
-            if self.fits(joined, current_level, first):
+            if self.measure(joined) <= room:
                 current = joined
                 continue
             if current:
                 out.append((current_level, current))
-                current_level = level + 1
-                current = ""
-            if self.fits(piece, current_level, first):
+                current, current_level = "", level + 1
+                room = self.room(current_level)
+            if self.measure(piece) <= room:
                 current = piece
                 continue
             op = "" if k == 0 and not negative else (minus if negative else "+")
-            sub_first = self.room(current_level, first) - (self.style.width(op + " ") if op else 0)
-            pieces = self.lines(term, sub_first, current_level)
+            pieces = self.lines(term, room - (self.operator(op) if op else 0.0), current_level)
             head = f"{op} {pieces[0][1]}" if op else pieces[0][1]
             pieces = [(current_level, head), *pieces[1:]]
             out.extend(pieces[:-1])
+            if len(pieces) > 1:
+                room = self.room(pieces[-1][0])
             current_level, current = pieces[-1]
         if current:
             out.append((current_level, current))
@@ -130,51 +131,52 @@ class Breaker:
     def _bracketed(
         self, opening: str, closing: str, inner: Box, first: float, level: int
     ) -> list[Line]:
-        pad = self.style.width(opening + " " if self.style.latex else opening)
-        close = self.style.width(closing)
-        out = self.lines(inner, self.room(level, first) - pad - close, level)
         sep = " " if self.style.latex else ""
+        close = self.style.width(sep + closing)
+        out = self.lines(inner, first - self.style.width(opening + sep) - close, level)
         out[0] = (out[0][0], opening + sep + out[0][1])
-        out[-1] = (out[-1][0], out[-1][1] + sep + closing)
-        if len(out) > 1 and not self.fits(out[-1][1], out[-1][0], first):
-            last_level, last = out[-1]
-            out[-1] = (last_level, last[: -len(sep + closing)])
+        last_level, last = out[-1]
+        room = first if len(out) == 1 else self.room(last_level)
+        if self.measure(last + sep + closing) <= room or len(out) == 1:
+            out[-1] = (last_level, last + sep + closing)
+        else:
             out.append((last_level, closing))
         return out
 
     def _product(self, box: Prod, first: float, level: int) -> list[Line]:
         """Factors packed greedily, a continuation line starting with ``\\times``."""
         out: list[Line] = []
-        current = ""
-        current_level = level
+        current, current_level, room = "", level, first
         for factor in box.factors:
             text = self.style.flat(factor)
             joined = f"{current} {text}" if current else text
-            if self.fits(joined, current_level, first):
+            if self.measure(joined) <= room:
                 current = joined
                 continue
             if isinstance(factor, (Group, Frac)) and current:
-                # open the bracket on this line if its first term fits after what is there
-                room = self.room(current_level, first) - self.measure(current + " ", current_level)
-                pieces = self.lines(factor, room, current_level)
-                if len(pieces) > 1 and self.fits(f"{current} {pieces[0][1]}", current_level, first):
-                    out.append((current_level, f"{current} {pieces[0][1]}"))
+                # open the bracket on this line when its first piece fits after what is there
+                pieces = self.lines(factor, room - self.measure(current + " "), current_level)
+                head = f"{current} {pieces[0][1]}"
+                if len(pieces) > 1 and self.measure(head) <= room:
+                    out.append((current_level, head))
                     out.extend(pieces[1:-1])
                     current_level, current = pieces[-1]
+                    room = self.room(current_level)
                     continue
             if current:
                 out.append((current_level, current))
-                current_level = level + 1
-                current = ""
+                current, current_level = "", level + 1
+                room = self.room(current_level)
             prefix = "\\times " if out else ""
-            if self.fits(prefix + text, current_level, first):
+            if self.measure(prefix + text) <= room:
                 current = prefix + text
                 continue
-            pieces = self.lines(
-                factor, self.room(current_level, first) - self.style.width(prefix), current_level
-            )
+            pad = self.operator("\\times") if prefix else 0.0
+            pieces = self.lines(factor, room - pad, current_level)
             pieces[0] = (pieces[0][0], prefix + pieces[0][1])
             out.extend(pieces[:-1])
+            if len(pieces) > 1:
+                room = self.room(pieces[-1][0])
             current_level, current = pieces[-1]
         if current:
             out.append((current_level, current))

@@ -114,8 +114,8 @@ class TextPrinter(Printer):
         flat = style.flat(box)
         if self.width is None or len(head) + style.width(flat + tail) <= self.width:
             return [head + flat + tail + remark]
-        breaker = Breaker(style, max(20.0, self.width - len(head)), 2.0)
-        lines = breaker.lines(box, breaker.width - len(tail))
+        breaker = Breaker(style, max(20.0, self.width - len(head) - len(tail)), 2.0)
+        lines = breaker.lines(box, breaker.width)
         out = [head + lines[0][1]]
         out += [" " * (len(head) + 2 * level) + text for level, text in lines[1:]]
         out[-1] += tail + remark
@@ -289,8 +289,8 @@ class LatexPrinter(Printer):
             flat = style.flat(box)
             if not self._long_equations:
                 return [f"{flat} &= 0", *remark]
-            breaker = Breaker(style, self.line - column, QUAD)
-            lines = breaker.lines(box, breaker.width - style.width("{}=0"))
+            breaker = Breaker(style, self.line - column - style.width("{}=0"), QUAD)
+            lines = breaker.lines(box, breaker.width)
             lines[-1] = (lines[-1][0], lines[-1][1] + " = 0")
             return [*self.continued(lines, "& "), *remark]
         if isinstance(row.rhs, sp.MatrixBase):
@@ -395,7 +395,7 @@ class LatexPrinter(Printer):
             closing = "\\bigr)" if k == len(items) - 1 else ","
             pad = style.width(opening + closing)
             level = 0 if k == 0 else 1
-            piece = breaker.lines(style.box(x), breaker.room(level, room) - pad, level)
+            piece = breaker.lines(style.box(x), (room if k == 0 else breaker.room(1)) - pad, level)
             piece[0] = (piece[0][0], opening + piece[0][1])
             piece[-1] = (piece[-1][0], piece[-1][1] + closing)
             lines += piece

@@ -131,3 +131,27 @@ def test_escaping_for_latex() -> None:
     assert latex_escape("50% & #1 $ ~ ^ \\ {x}") == (
         "50\\% \\& \\#1 \\$ \\textasciitilde{} \\textasciicircum{} \\textbackslash{} \\{x\\}"
     )
+
+
+def test_cli_width() -> None:
+    from pathlib import Path
+
+    from click.testing import CliRunner
+
+    from lagrange_cli.cli import main
+
+    path = str(Path(__file__).resolve().parent.parent / "systems" / "double_pendulum.yaml")
+    runner = CliRunner()
+    plain = runner.invoke(main, ["derive", path]).stdout  # not a terminal: one equation a line
+    assert "  θ̈₁ = (−m₂·l₁·θ̇₁²·sin(θ₁ − θ₂)·cos(θ₁ − θ₂) − m₂·l₂·θ̇₂²·sin(θ₁ − θ₂)" in plain
+    wrapped = runner.invoke(main, ["derive", path, "--width", "70"]).stdout.splitlines()
+    assert "  L = (m₁ + m₂)·l₁²·θ̇₁²/2 + m₂·l₁·l₂·θ̇₁·θ̇₂·cos(θ₁ − θ₂) + m₂·l₂²·θ̇₂²/2" in wrapped
+    assert "        + (m₁ + m₂)·g·l₁·cos(θ₁) + m₂·g·l₂·cos(θ₂)" in wrapped
+    narrow = runner.invoke(main, ["derive", path, "--latex", "--width", "twocolumn"]).stdout
+    wide = runner.invoke(main, ["derive", path, "--latex"]).stdout
+    assert narrow.count("\\\\\n") > wide.count("\\\\\n")
+    bad = runner.invoke(main, ["derive", path, "--latex", "--width", "wide"])
+    assert bad.exit_code == 2
+    assert "--width takes points or one of article, twocolumn, beamer, not 'wide'" in bad.stderr
+    text = runner.invoke(main, ["derive", path, "--width", "article"])
+    assert text.exit_code == 2 and "text takes a number of characters" in text.stderr

@@ -99,7 +99,8 @@ class Breaker:
                 continue
             op = "" if k == 0 and not negative else (minus if negative else "+")
             pieces = self.lines(term, room - (self.operator(op) if op else 0.0), current_level)
-            head = f"{op} {pieces[0][1]}" if op else pieces[0][1]
+            space = " " if self.style.latex or k > 0 else ""
+            head = f"{op}{space}{pieces[0][1]}" if op else pieces[0][1]
             pieces = [(current_level, head), *pieces[1:]]
             out.extend(pieces[:-1])
             if len(pieces) > 1:

@@ -40,7 +40,7 @@ def test_output_matches_golden(name: str, fmt: str, update_goldens: bool) -> Non
 
 
 def test_seed_equations_are_matlab_clean() -> None:
-    """The post's elastic pendulum, MATLAB's terms with dots, coefficients before state variables."""
+    """The post's elastic pendulum: MATLAB's terms, with dots, coefficients first."""
     text = (GOLDEN / "elastic_pendulum.txt").read_text(encoding="utf-8")
     assert "  m·l̈ − m·l·θ̇² − m·g·cos(θ) + k·l = 0\n" in text
     assert "  l·θ̈ + 2·l̇·θ̇ + g·sin(θ) = 0\n" in text

@@ -273,7 +273,7 @@ def test_markdown_and_latex_have_every_step(case: tuple[Derivation, tuple[Step, 
     latex = render_steps(d, "latex", steps=steps)
     for number, s in enumerate(steps, 1):
         assert f"\n## {number}. {s.title}\n" in markdown
-        assert f"\\subsection*{{{number}. " in latex
+        assert f"\\subsection*{{\\raggedright {number}. " in latex
     assert markdown.count("\\begin{aligned}") == markdown.count("\\end{aligned}") == len(steps)
     assert latex.count("\\begin{align*}") == latex.count("\\end{align*}") == len(steps)
     assert "\\documentclass" not in latex

@@ -47,7 +47,7 @@ class Block:
     #: LaTeX and Markdown print the notes (text always does)
     latex_notes: bool = False
     #: name a long shared denominator once (D = …) instead of repeating it
-    name_denominators: bool = False
+    name_denominators: bool = True
 
 
 @dataclass(frozen=True)

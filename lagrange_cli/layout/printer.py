@@ -161,7 +161,7 @@ class LatexPrinter(Printer):
             "\\usepackage{amssymb}\n"
             "\\allowdisplaybreaks\n"
             "\\begin{document}\n"
-            f"\\section*{{{title}}}\n{description}\n"
+            f"\\section*{{\\raggedright {title}}}\n{description}\n"
             f"{self.parameters(doc)}"
             f"{body}"
             "\\end{document}\n"
@@ -217,7 +217,7 @@ class LatexPrinter(Printer):
 
     def heading(self, block: Block) -> str:
         if self._subsections:
-            return f"\\subsection*{{{latex_escape(block.title)}}}\n"
+            return f"\\subsection*{{\\raggedright {latex_escape(block.title)}}}\n"
         if "$" in block.title:  # already LaTeX (a title with mathematics)
             return f"\\noindent {block.title}:\n"
         return f"\\noindent {latex_escape(block.title)}:\n"

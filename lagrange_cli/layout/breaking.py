@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .math import Box, Frac, Group, Prod, Style, Sum
+from .math import Box, Frac, Group, Prod, Root, Style, Sum
 
 Line = tuple[int, str]
 
@@ -68,6 +68,8 @@ class Breaker:
             return self._product(box, first, level)
         if isinstance(box, Group):
             return self._bracketed("\\Bigl(", "\\Bigr)", box.inner, first, level)
+        if isinstance(box, Root):
+            return self._bracketed("\\Bigl(", "\\Bigr)^{1/2}", box.inner, first, level)
         return [(level, flat)]
 
     def _prefixed(self, prefix: str, box: Box, first: float, level: int) -> list[Line]:
@@ -154,7 +156,7 @@ class Breaker:
             if self.measure(joined) <= room:
                 current = joined
                 continue
-            if isinstance(factor, (Group, Frac)) and current:
+            if isinstance(factor, (Group, Frac, Root)) and current:
                 # open the bracket on this line when its first piece fits after what is there
                 pieces = self.lines(factor, room - self.measure(current + " "), current_level)
                 head = f"{current} {pieces[0][1]}"

@@ -69,13 +69,20 @@ class Group:
 
 
 @dataclass(frozen=True)
+class Root:
+    """The square root of a box (``\\sqrt{…}``; broken as ``\\Bigl( … \\Bigr)^{1/2}``)."""
+
+    inner: Any
+
+
+@dataclass(frozen=True)
 class Verbatim:
     """Text already in the output's notation (a label, a preformatted value)."""
 
     text: str
 
 
-Box = Leaf | Sum | Prod | Frac | Group | Verbatim
+Box = Leaf | Sum | Prod | Frac | Group | Root | Verbatim
 
 
 # -- reading order ------------------------------------------------------------------------------
@@ -269,6 +276,8 @@ class Builder:
                 return Frac(Leaf(sp.Integer(expr.p)), Leaf(sp.Integer(expr.q)))
             if expr.is_Pow and expr.exp.is_Number and expr.exp < 0:
                 return Frac(Leaf(sp.S.One), self.product([expr.base ** (-expr.exp)]))
+            if expr.is_Pow and expr.exp == sp.S.Half and expr.base.is_Add:
+                return Root(self.build(expr.base))
             return Leaf(expr)
         above, below = _split_fraction(expr)
         if not below:
@@ -286,7 +295,11 @@ class Builder:
         if bare and len(factors) == 1 and factors[0].is_Add:
             return self.build(factors[0])
         boxes = tuple(
-            Group(self.build(f)) if f.is_Add else Leaf(f)
+            Group(self.build(f))
+            if f.is_Add
+            else Root(self.build(f.base))
+            if f.is_Pow and f.exp == sp.S.Half and f.base.is_Add
+            else Leaf(f)
             for f in ordered_factors(factors, self.context)
         )
         if flatten:
@@ -364,6 +377,8 @@ class _Latex(LatexPrinter):  # type: ignore[misc]
             return f"\\frac{{{self.flat(box.numerator)}}}{{{self.flat(box.denominator)}}}"
         if isinstance(box, Group):
             return self._add_parens(self.flat(box.inner))
+        if isinstance(box, Root):
+            return f"\\sqrt{{{self.flat(box.inner)}}}"
         raise TypeError(box)
 
 
@@ -421,6 +436,8 @@ class _Text(StrPrinter):  # type: ignore[misc]
             return f"{numerator}/{denominator}"
         if isinstance(box, Group):
             return f"({self.flat(box.inner)})"
+        if isinstance(box, Root):
+            return f"sqrt({self.flat(box.inner)})"
         raise TypeError(box)
 
 

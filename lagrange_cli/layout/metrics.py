@@ -85,13 +85,14 @@ class _Measure:
         self.items = items
         self.i = 0
 
-    def peek(self) -> str | None:
-        while self.i < len(self.items) and self.items[self.i].isspace():
+    def peek(self, spaces: bool = False) -> str | None:
+        """The next token; spaces are skipped unless ``spaces`` (in text they are glue)."""
+        while not spaces and self.i < len(self.items) and self.items[self.i].isspace():
             self.i += 1
         return self.items[self.i] if self.i < len(self.items) else None
 
-    def take(self) -> str:
-        token = self.peek()
+    def take(self, spaces: bool = False) -> str:
+        token = self.peek(spaces)
         assert token is not None
         self.i += 1
         return token
@@ -138,7 +139,7 @@ class _Measure:
         previous = "start"  # the class of the last atom: start, ord, op, bin, rel, open, punct
         last_width = 0.0
         while True:
-            token = self.peek()
+            token = self.peek(spaces=style == "text")
             if token is None or token == stop:
                 break
             if token in ("}",):
@@ -169,7 +170,7 @@ class _Measure:
         return total
 
     def atom(self, scale: float, style: str) -> tuple[float, str]:
-        token = self.take()
+        token = self.take(spaces=style == "text")
         if style == "text":
             return self.text_atom(token, scale)
         if token in ("^", "_"):

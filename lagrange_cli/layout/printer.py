@@ -19,6 +19,7 @@ The LaTeX rules, written once for every command:
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from typing import Any
 
@@ -227,7 +228,18 @@ class LatexPrinter(Printer):
 
     @staticmethod
     def join(lines: list[str]) -> str:
-        return " \\\\\n".join("  " + line for line in lines)
+        r"""Rows of an ``align*``: each ends in ``\\`` but the last and an ``\intertext``."""
+        out = []
+        for i, line in enumerate(lines):
+            last = i == len(lines) - 1 or line.startswith("\\intertext")
+            out.append("  " + line + ("" if last else " \\\\"))
+        return "\n".join(out)
+
+    def remark(self, remark: str, column: float) -> list[str]:
+        """An aside on a line of its own: in the display where it fits, else as a paragraph."""
+        if self._style.width("{}\\quad " + remark) <= self.line - column:
+            return [f"&\\quad {remark}"]
+        return [f"\\intertext{{\\quad {as_text(remark)}}}"]
 
     # rows
     def rows(self, block: Block) -> list[str]:
@@ -283,7 +295,7 @@ class LatexPrinter(Printer):
         named: dict[str, tuple[str, Box]] | None,
     ) -> list[str]:
         style = self._style
-        remark = [f"&\\quad {row.remark}"] if row.remark else []
+        remark = self.remark(row.remark, column) if row.remark else []
         if left is None:  # an equation expr = 0
             box = style.box(row.lhs, row.leading, row.split)
             flat = style.flat(box)
@@ -404,6 +416,27 @@ class LatexPrinter(Printer):
         return self.continued(lines, f"{left} &= ")
 
 
+def as_text(math: str) -> str:
+    r"""Math-mode LaTeX as paragraph text: ``\text{…}`` opened, the rest as ``$…$``."""
+    out, i = [], 0
+    while i < len(math):
+        j = math.find("\\text{", i)
+        if j < 0:
+            j = len(math)
+        if math[i:j].strip():
+            out.append(f"${math[i:j].strip()}$")
+        if j == len(math):
+            break
+        depth, k = 1, j + len("\\text{")
+        while k < len(math) and depth:
+            depth += {"{": 1, "}": -1}.get(math[k], 0)
+            k += 1
+        out.append(math[j + len("\\text{") : k - 1])
+        i = k
+    text = re.sub(r"\s+", " ", " ".join(out))
+    return text.replace("( ", "(").replace(" )", ")")
+
+
 def style_expr(style: Style, x: Any) -> str:
     if isinstance(x, str):
         return x
@@ -436,6 +469,9 @@ class MarkdownPrinter(LatexPrinter):
             if block.notes:
                 parts += [*(n.text for n in block.notes), ""]
         return "\n".join(parts)
+
+    def remark(self, remark: str, column: float) -> list[str]:
+        return [f"&\\quad {remark}"]  # MathJax and KaTeX have no \intertext in aligned
 
     def math(self, lines: list[str]) -> str:
         if (

@@ -1,7 +1,8 @@
 """Every system in every LaTeX variant fits the page: pdflatex reports no Overfull \\hbox > 1 pt.
 
 One pdflatex run per variant and document class holds every system (blocks separated by
-markers, see :mod:`latex_check`), so the suite compiles 15 documents, not 400. The values laid
+markers, see :mod:`latex_check`), so the suite compiles 15 documents, not 375; each variant is
+one test, so its derivations are computed once. The values laid
 out are checked against the derivation: the text output, parsed back, equals the derivation's
 accelerations, M and F at random states.
 """
@@ -14,6 +15,7 @@ import re
 import shutil
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 import sympy as sp
@@ -41,27 +43,39 @@ def derivation(name: str, mass_matrix: bool = False) -> Derivation:
     )
 
 
-def output(name: str, variant: str, standalone: bool, width: float | None = None) -> str | None:
+@functools.cache
+def parts(name: str, variant: str) -> tuple[Derivation, Any, Any] | None:
+    """The derivation, its extra sections and (for --steps) its transcript, computed once."""
+    from lagrange_cli.conserved import derive_sections
+    from lagrange_cli.steps import transcript
+
     d = derivation(name, variant == "mass-matrix")
     if variant == "modes":
         from lagrange_cli.modes import analyse, sections
-        from lagrange_cli.render import render
 
         try:
             analysis = analyse(d)
-        except InputError:  # constrained coordinates: modes does not apply
+        except InputError:  # constrained or driven: modes does not apply
             return None
-        return render(
-            d, "latex", standalone=standalone, sections=sections(analysis, "latex"), width=width
+        return d, tuple(sections(analysis, "latex")), None
+    extra = tuple(derive_sections(d, "latex", hamiltonian=variant == "hamiltonian"))
+    return d, extra, transcript(d) if variant == "steps" else None
+
+
+def output(name: str, variant: str, standalone: bool, width: float | None = None) -> str | None:
+    """What ``derive`` (or ``modes``) prints for the variant, in LaTeX."""
+    from lagrange_cli.render import render
+    from lagrange_cli.steps import render_steps
+
+    found = parts(name, variant)
+    if found is None:
+        return None
+    d, extra, steps = found
+    if steps is not None:
+        return render_steps(
+            d, "latex", standalone=standalone, sections=extra, steps=steps, width=width
         )
-    return document(
-        d,
-        "latex",
-        standalone=standalone,
-        hamiltonian=variant == "hamiltonian",
-        steps=variant == "steps",
-        width=width,
-    )
+    return render(d, "latex", standalone=standalone, sections=extra, width=width)
 
 
 KINDS = {
@@ -71,25 +85,27 @@ KINDS = {
 }
 
 
-@pytest.mark.timeout(900)
-@pytest.mark.parametrize("kind", sorted(KINDS))
+@pytest.mark.timeout(1200)
 @pytest.mark.parametrize("variant", VARIANTS)
-def test_every_system_fits_the_page(variant: str, kind: str) -> None:
-    blocks: dict[str, str] = {}
-    preamble = KINDS[kind]
-    for name in SYSTEMS:
-        text = output(name, variant, kind == "standalone", 229.5 if kind == "twocolumn" else None)
-        if text is None:
-            continue
-        if kind == "standalone":
-            preamble, body = standalone_body(text)
-            blocks[name] = body
-        else:
-            blocks[name] = text
-    assert preamble is not None
-    widest, _ = widest_overfull(blocks, preamble, timeout=600)
-    over = {name: w for name, w in widest.items() if w > TOLERANCE}
-    assert over == {}, f"Overfull \\hbox over {TOLERANCE} pt ({variant}, {kind}): {over}"
+def test_every_system_fits_the_page(variant: str) -> None:
+    """Standalone, the fragment in ``article`` and ``--width twocolumn`` in a two-column
+    ``article``: three pdflatex runs, each over every system of the variant."""
+    over: dict[str, dict[str, float]] = {}
+    for kind, preamble in KINDS.items():
+        blocks: dict[str, str] = {}
+        for name in SYSTEMS:
+            width = 229.5 if kind == "twocolumn" else None
+            text = output(name, variant, kind == "standalone", width)
+            if text is None:
+                continue
+            if kind == "standalone":
+                preamble, blocks[name] = standalone_body(text)
+            else:
+                blocks[name] = text
+        assert preamble is not None and blocks
+        widest, _ = widest_overfull(blocks, preamble, timeout=600)
+        over[kind] = {name: w for name, w in widest.items() if w > TOLERANCE}
+    assert over == {kind: {} for kind in KINDS}, f"Overfull \\hbox over {TOLERANCE} pt: {over}"
 
 
 # -- values -------------------------------------------------------------------------------------

@@ -28,7 +28,7 @@ import sympy as sp
 from .breaking import Breaker, Line
 from .document import Block, Document, Eq, Parameter, Prose
 from .escape import latex_escape
-from .math import Box, Context, Frac, Style, Sum, Verbatim
+from .math import Box, Context, Frac, Group, Prod, Style, Sum, Verbatim
 
 #: Text widths in points (10 pt Computer Modern): ``article`` at 10 pt, one column of
 #: ``twocolumn``, and a ``beamer`` frame (307 pt at 11 pt, so 279 pt of 10 pt type).
@@ -337,21 +337,30 @@ class LatexPrinter(Printer):
     def name_denominator(
         self, box: Box, column: float, equals: float, named: dict[str, tuple[str, Box]]
     ) -> Box:
-        """A fraction too long for the line whose denominator is long too: ``N/D``, D named."""
+        """Fractions too long for the line whose denominators are long too, anywhere in the
+        sums and products of ``box``: ``N/D``, with each long denominator named once."""
         style = self._style
-        negative = isinstance(box, Sum) and len(box.terms) == 1 and box.terms[0][0]
-        inner = box.terms[0][1] if negative and isinstance(box, Sum) else box
-        if not isinstance(inner, Frac):
-            return box
         room = self.line - column - equals
-        denominator = style.flat(inner.denominator)
-        if style.width(style.flat(box)) <= room or style.width(denominator) < 0.3 * room:
+
+        def rename(b: Box) -> Box:
+            if isinstance(b, Sum):
+                return Sum(tuple((negative, rename(t)) for negative, t in b.terms))
+            if isinstance(b, Prod):
+                return Prod(tuple(rename(f) for f in b.factors))
+            if isinstance(b, Group):
+                return Group(rename(b.inner))
+            if not isinstance(b, Frac):
+                return b
+            denominator = style.flat(b.denominator)
+            if style.width(style.flat(b)) <= room or style.width(denominator) < 0.3 * room:
+                return b
+            if denominator not in named:
+                named[denominator] = (self.fresh_name(len(named)), b.denominator)
+            return Frac(rename(b.numerator), Verbatim(named[denominator][0]))
+
+        if style.width(style.flat(box)) <= room:
             return box
-        if denominator not in named:
-            name = self.fresh_name(len(named))
-            named[denominator] = (name, inner.denominator)
-        replaced = Frac(inner.numerator, Verbatim(named[denominator][0]))
-        return Sum(((True, replaced),)) if negative else replaced
+        return rename(box)
 
     def fresh_name(self, k: int) -> str:
         for candidate in ("D", "\\Delta", "Q"):

@@ -37,6 +37,8 @@ DEFAULT_WIDTH = WIDTHS["article"]
 #: The estimate of :mod:`.metrics` is within a few per cent: this share of each line is kept free.
 SAFETY = 0.035
 QUAD = 10.0
+#: A display of more lines than this may break across pages (``\\allowdisplaybreaks`` in a group).
+LONG_DISPLAY = 24
 #: A left-hand side wider than this share of the line stands on a line of its own.
 LONG_LHS = 0.35
 
@@ -211,7 +213,11 @@ class LatexPrinter(Printer):
         if block.title:
             parts.append(self.heading(block))
         if block.rows:
-            parts.append("\\begin{align*}\n" + self.join(self.rows(block)) + "\n\\end{align*}\n")
+            lines = self.rows(block)
+            display = "\\begin{align*}\n" + self.join(lines) + "\n\\end{align*}\n"
+            if len(lines) > LONG_DISPLAY:  # may break across pages, in this display only
+                display = "\\begingroup\\allowdisplaybreaks\n" + display + "\\endgroup\n"
+            parts.append(display)
         if block.latex_notes:
             parts += [self.prose(n) + "\n\n" for n in block.notes]
         return "".join(parts)

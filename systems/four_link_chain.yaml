@@ -30,4 +30,5 @@ particles:
   bob3: {mass: m3, position: [x3, y3]}
   bob4: {mass: m4, position: [x4, y4]}
 potential: m1*g*y1 + m2*g*y2 + m3*g*y3 + m4*g*y4
-initial: {theta1: 0.4, theta2: 0.3, theta3: 0.2, theta4: 0.1}
+initial: {theta1: 0.4, theta2: 0.3, theta3: 0.2, theta4: 0.1, theta1_dot: 0, theta2_dot: 0,
+  theta3_dot: 0, theta4_dot: 0}

@@ -112,16 +112,23 @@ def test_every_system_fits_the_page(variant: str) -> None:
 _SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹", "0123456789", strict=True))
 
 
+_NAME_CHAR = r"[^\W_⁰¹²³⁴⁵⁶⁷⁸⁹]|[\u0300-\u036f]|_"  # a letter, subscript or mark; not ²
+
+
 def parse_text(text: str, symbols: dict[str, sp.Symbol]) -> sp.Expr:
-    """An expression of the text output read back into SymPy (our own output, in a test)."""
+    """An expression of the text output read back into SymPy (our own output, in a test).
+
+    Names are replaced as whole words (``c`` is not the c of ``cos``), longest first."""
     names = sorted(symbols, key=len, reverse=True)
+    local = {}
     for k, shown in enumerate(names):
-        text = text.replace(shown, f" S{k}_ ")
+        pattern = f"(?<!{_NAME_CHAR}){re.escape(shown)}(?!{_NAME_CHAR})"
+        text = re.sub(pattern, f" S{k}_ ", text)
+        local[f"S{k}_"] = symbols[shown]
     text = re.sub(
         r"[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: "**" + "".join(_SUPERSCRIPTS[c] for c in m.group(0)), text
     )
     text = text.replace("·", "*").replace("−", "-").replace("^", "**").replace("π", "pi")
-    local = {f"S{k}_": symbols[shown] for k, shown in enumerate(names)}
     return sp.parse_expr(text, local_dict=local)
 
 

@@ -109,16 +109,19 @@ def parse_expression(
     time_derivative: Callable[[sp.Expr], sp.Expr] | None = None,
     time_name: str = "t",
     unknown: Callable[[str], str | None] | None = None,
+    scale: int = 1,
 ) -> sp.Expr:
     """Build the SymPy expression that ``text`` denotes.
 
     ``scope`` maps each name the text may use to its value; ``where(offset)`` gives the file
     location of character ``offset`` of ``text``; ``time_derivative`` implements ``diff(e, t)``
     (``diff`` is refused without it); ``unknown(name)`` may explain a name that is not in scope
-    (for example, one defined later). Raises :class:`InputError` at the offending character.
+    (for example, one defined later). ``scale`` multiplies the limits of length, parts and
+    size (reading back the tool's own, possibly long, output). Raises :class:`InputError` at the
+    offending character.
     """
     try:
-        return _Builder(text, scope, time_derivative, time_name, unknown).build()
+        return _Builder(text, scope, time_derivative, time_name, unknown, scale).build()
     except _Fail as fail:
         raise InputError(where(fail.offset), fail.message) from None
     except RecursionError:  # a safety net: the depth bounds should keep SymPy well inside
@@ -227,7 +230,11 @@ class _Builder:
         time_derivative: Callable[[sp.Expr], sp.Expr] | None,
         time_name: str,
         unknown: Callable[[str], str | None] | None,
+        scale: int = 1,
     ):
+        self.max_length = MAX_LENGTH * scale
+        self.max_nodes = MAX_NODES * scale
+        self.max_size = MAX_SIZE * scale
         self.original = text
         self.scope = scope
         self.time_derivative = time_derivative
@@ -242,8 +249,8 @@ class _Builder:
         text = self.original
         if not text.strip():
             raise _Fail(0, "expression is empty")
-        if len(text) > MAX_LENGTH:
-            raise _Fail(0, f"expression is longer than {MAX_LENGTH} characters")
+        if len(text) > self.max_length:
+            raise _Fail(0, f"expression is longer than {self.max_length} characters")
         _check_characters(text)
         # '^' is power here; Python reads it as xor, with the wrong precedence, so it becomes
         # '**' (self.offsets maps back). Line breaks (block scalars) become spaces, so that the
@@ -260,9 +267,9 @@ class _Builder:
         except (RecursionError, MemoryError, ValueError):
             raise _Fail(self.lead, "expression is too complex to parse") from None
         result = self.visit(tree.body, 0)
-        size, depth = _measure(result, MAX_SIZE, MAX_TREE_DEPTH)
-        if size > MAX_SIZE:
-            raise _Fail(self.lead, f"expression grows beyond {MAX_SIZE} terms")
+        size, depth = _measure(result, self.max_size, MAX_TREE_DEPTH)
+        if size > self.max_size:
+            raise _Fail(self.lead, f"expression grows beyond {self.max_size} terms")
         if depth > MAX_TREE_DEPTH:
             raise _Fail(self.lead, f"expression nests deeper than {MAX_TREE_DEPTH} levels")
         if result.has(*_NOT_FINITE):
@@ -311,8 +318,8 @@ class _Builder:
     # -- the walk --------------------------------------------------------------------------
     def visit(self, node: ast.AST, depth: int) -> sp.Expr:
         self.count += 1
-        if self.count > MAX_NODES:
-            raise _Fail(self._offset(node), f"expression has more than {MAX_NODES} parts")
+        if self.count > self.max_nodes:
+            raise _Fail(self._offset(node), f"expression has more than {self.max_nodes} parts")
         if depth > MAX_DEPTH:
             raise _Fail(self._offset(node), f"expression is nested deeper than {MAX_DEPTH}")
         method = getattr(self, "visit_" + type(node).__name__, None)

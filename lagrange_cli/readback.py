@@ -18,6 +18,11 @@ from .hamiltonian import momentum_symbol
 from .mechanics import Derivation
 
 
+#: The file's limits on one expression, times this: the tool's own output of a large system (a
+#: 20-link chain's mass matrix) is far longer than anything a person writes in a file.
+READ_SCALE = 200
+
+
 def expression_names(derivation: Derivation) -> dict[str, sp.Symbol]:
     """Every name a JSON expression of ``derivation`` may hold, mapped to its symbol."""
     s = derivation.state
@@ -41,4 +46,5 @@ def read_expression(text: str, derivation: Derivation) -> sp.Expr:
         expression_names(derivation),
         lambda offset: Location("<expression>", 1, offset + 1),
         time_name=derivation.state.time.name,
+        scale=READ_SCALE,
     )

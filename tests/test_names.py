@@ -141,7 +141,8 @@ kinetic: lambda*L*x_dot**2/2 + lambda*x_dot
 def _expressions(data: Any, key: str = "") -> list[tuple[str, str]]:
     """Every (key path, expression text) of a derivation's JSON."""
     skip = {"name", "title", "description", "reason", "kind", "time", "solve_status", "units",
-            "coordinates", "velocities", "parameters", "multipliers", "notes"}  # fmt: skip
+            "coordinates", "velocities", "parameters", "multipliers", "notes",
+            "hamiltonian_note"}  # fmt: skip
     out: list[tuple[str, str]] = []
     if isinstance(data, dict):
         for k, v in data.items():
@@ -222,4 +223,4 @@ def test_euler_number_is_never_printed_as_a_user_name() -> None:
     assert latex_expr(expr) == "E \\mathrm{e}^{e} + e \\mathrm{e}"
     assert "ℯ" in text_expr(e * sp.E)
     assert json_expr(e * sp.E) in ("exp(1)*e", "e*exp(1)")
-    assert latex_expr(sp.E * E) == "e E"  # no user e: SymPy's own e is unambiguous
+    assert latex_expr(sp.E * E) == "E \\mathrm{e}"  # Euler's number is always upright

@@ -326,8 +326,10 @@ class _Latex(LatexPrinter):  # type: ignore[misc]
             return f"p_{{{latex_name(base)}}}"
         return latex_name(expr.name)
 
-    def _print_Exp1(self, expr: sp.Expr) -> str:
-        return "\\mathrm{e}"  # Euler's number upright: a user's e and E are names like any other
+    def _print(self, expr: Any, **kwargs: Any) -> str:
+        if expr is sp.E:  # before Exp1._latex, which the base printer would ask first
+            return "\\mathrm{e}"  # Euler's number upright: a user's e and E are plain names
+        return str(super()._print(expr, **kwargs))
 
     def _print_ExpBase(self, expr: sp.Expr, exp: Any = None) -> str:
         return str(self._do_exponent(f"\\mathrm{{e}}^{{{self._print(expr.args[0])}}}", exp))

@@ -26,6 +26,7 @@ from typing import Any
 
 import sympy as sp
 
+from .forms import display
 from .mechanics import Derivation
 from .simplification import expand, ops, tidy, tidy_ratio
 
@@ -214,6 +215,7 @@ def show(expr: Any, style: str) -> str:
         return str(text_sum(expr.xreplace(plain) if plain else expr))
     if not any(s.name.startswith("p_") for s in expr.free_symbols if isinstance(s, sp.Symbol)):
         return str(latex_sum(expr))
+    expr = display(expr)
     return str(sp.latex(expr, symbol_names=_display_names(expr, style), mul_symbol=None))
 
 

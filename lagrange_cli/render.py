@@ -17,6 +17,7 @@ from typing import Any
 import sympy as sp
 from sympy.printing.str import StrPrinter
 
+from .forms import display
 from .mechanics import Derivation
 
 FORMATS = ("text", "latex", "json", "markdown")
@@ -139,6 +140,10 @@ class _UnicodePrinter(StrPrinter):  # type: ignore[misc]
 
 def text_expr(expr: sp.Expr) -> str:
     """One-line Unicode form: ``g·cos(θ) − k·l/m + l·θ̇²``."""
+    return _text(display(expr))
+
+
+def _text(expr: sp.Expr) -> str:
     s = _UnicodePrinter({"order": None}).doprint(expr)
     s = s.replace("**", "^")
     s = re.sub(r"\^(\d+)", lambda m: m.group(1).translate(_SUPERSCRIPT), s)
@@ -148,6 +153,10 @@ def text_expr(expr: sp.Expr) -> str:
 
 def latex_expr(expr: sp.Expr) -> str:
     """LaTeX with dots for time derivatives and our subscripts."""
+    return _latex(display(expr))
+
+
+def _latex(expr: sp.Expr) -> str:
     names = {s: latex_name(s.name) for s in sp.sympify(expr).free_symbols}
     return str(sp.latex(expr, symbol_names=names, mul_symbol=None))
 
@@ -218,7 +227,7 @@ def _sum(
 
     Sums hiding a ``split`` symbol are distributed too (the Lagrangian's velocities), without
     moving the symbol."""
-    expr = sp.sympify(expr)
+    expr = display(sp.sympify(expr))
     coefficient, rest = expr.as_coeff_Mul()
     distributable = rest.is_Add and coefficient.is_Rational
     if not expr.is_Add and not distributable and not any(a in expr.free_symbols for a in leading):
@@ -295,14 +304,14 @@ def text_sum(
     expr: sp.Expr, leading: tuple[sp.Symbol, ...] = (), split: tuple[sp.Symbol, ...] = ()
 ) -> str:
     """Unicode text of a sum in reading order (accelerations first)."""
-    return _sum(expr, leading, text_expr, latex=False, split=split)
+    return _sum(expr, leading, _text, latex=False, split=split)
 
 
 def latex_sum(
     expr: sp.Expr, leading: tuple[sp.Symbol, ...] = (), split: tuple[sp.Symbol, ...] = ()
 ) -> str:
     """LaTeX of a sum in reading order (accelerations first)."""
-    return _sum(expr, leading, latex_expr, latex=True, split=split)
+    return _sum(expr, leading, _latex, latex=True, split=split)
 
 
 # -- sections -----------------------------------------------------------------------------------

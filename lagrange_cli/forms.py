@@ -13,7 +13,7 @@ every command and format. Values never change.
   with sines and cosines of a few base angles (the single angles, or short combinations such as
   ``θ₁ − θ₂`` that already occur), reduced with ``sin² + cos² = 1`` and factored.
 
-The search is bounded by sizes, never by times (:data:`COMPACT_BUDGET`, :data:`FOLD_TERMS`,
+The search is bounded by sizes, never by times (:data:`NODE_BUDGET`, :data:`FOLD_TERMS`,
 :data:`FACTOR_TERMS`, :data:`MAX_BASES`), so the output is the same on every machine; an
 expression past the budgets only has its fractions cleared.
 """
@@ -30,12 +30,16 @@ import sympy as sp
 from .simplification import default_ring, ops
 from .trigpoly import COS, ONE, SIN, Poly, Ring
 
-#: Expressions longer than this (operations) only have their fractions cleared.
-COMPACT_BUDGET = 600
+#: Expressions larger than this (nodes of the expression tree) only have their fractions cleared.
+NODE_BUDGET = 1200
 #: Folding back into products of single-angle sines and cosines is tried up to this many terms.
 FOLD_TERMS = 48
 #: A parameter polynomial (the coefficient of one state part) is factored up to this many terms.
-FACTOR_TERMS = 24
+FACTOR_TERMS = 8
+#: Forms are searched for expressions in at most this many angles (a long chain's rows are not).
+SEARCH_ANGLES = 4
+#: Folding is tried for expressions in at most this many angles.
+FOLD_ANGLES = 3
 #: At most this many choices of base angles are folded into.
 MAX_BASES = 3
 #: Common factors are searched among groups of terms of sums up to this many terms.
@@ -43,6 +47,7 @@ GROUP_TERMS = 64
 
 _CACHE: dict[sp.Expr, sp.Expr] = {}
 _CACHE_SIZE = 4096
+_FACTORED: dict[sp.Expr, sp.Expr] = {}
 
 
 def display(expr: sp.Expr) -> sp.Expr:
@@ -70,21 +75,22 @@ def _is_leading(s: sp.Symbol) -> bool:
 
 
 def _display(expr: sp.Expr) -> sp.Expr:
+    if _larger_than(expr, NODE_BUDGET) or _angles(expr) > SEARCH_ANGLES:
+        return _cleared(expr) if nested(expr) else expr
     leading = sorted(
         (s for s in expr.free_symbols if isinstance(s, sp.Symbol) and _is_leading(s)),
         key=sp.default_sort_key,
     )
-    if leading and ops(expr) <= COMPACT_BUDGET:
+    if leading:
         # an equation, linear in its accelerations: each coefficient and the rest on their own
         zero = dict.fromkeys(leading, sp.S.Zero)
         rest = expr.xreplace(zero)
         coefficients = [sp.diff(expr, a).xreplace(zero) for a in leading]
         if all(not (c.free_symbols & set(leading)) for c in coefficients):
-            rebuilt = sp.Add(*[c * a for c, a in zip(coefficients, leading, strict=True)], rest)
-            if sp.expand(rebuilt - expr) == 0:
-                parts = [_keep(_compact(c), a) for c, a in zip(coefficients, leading, strict=True)]
-                split = sp.Add(*parts, _compact(rest))
-                return split if nested(expr) else _smallest([expr, split])
+            # affine in the accelerations (constant partial derivatives): expr = Σ c·a + rest
+            parts = [_keep(_compact(c), a) for c, a in zip(coefficients, leading, strict=True)]
+            split = sp.Add(*parts, _compact(rest))
+            return split if nested(expr) else _smallest([expr, split])
     return _compact(expr)
 
 
@@ -107,18 +113,26 @@ def fraction_depth(expr: sp.Expr) -> int:
     if expr.is_Pow:
         base, exponent = expr.args
         inner = fraction_depth(base)
-        if exponent.is_negative:
-            return 1 + inner
-        return inner
+        return 1 + inner if exponent.is_negative else inner
     if expr.is_Mul:
-        num, den = sp.fraction(expr, exact=True)
-        if den == 1:
-            return max((fraction_depth(f) for f in expr.args), default=0)
-        return 1 + max(
-            max((fraction_depth(f) for f in sp.Mul.make_args(num)), default=0),
-            max((fraction_depth(f) for f in sp.Mul.make_args(den)), default=0),
-        )
+        inner = 0
+        fraction = False
+        for f in expr.args:
+            if f.is_Rational:
+                fraction = fraction or not f.is_Integer
+                continue
+            if f.is_Pow and f.exp.is_negative:
+                fraction = True
+                inner = max(inner, fraction_depth(f.base))
+            else:
+                inner = max(inner, fraction_depth(f))
+        return inner + 1 if fraction else inner
     return max((fraction_depth(a) for a in expr.args), default=0)
+
+
+def _larger_than(expr: sp.Expr, limit: int) -> bool:
+    """Whether ``expr`` has more than ``limit`` nodes (stops counting there: cheap)."""
+    return any(n >= limit for n, _ in enumerate(sp.preorder_traversal(expr)))
 
 
 def nested(expr: sp.Expr) -> bool:
@@ -131,15 +145,15 @@ def _compact(expr: sp.Expr) -> sp.Expr:
     expr = sp.sympify(expr)
     if expr.is_Atom:
         return expr
-    size = ops(expr)
-    if size > COMPACT_BUDGET:
+    if _larger_than(expr, NODE_BUDGET) or _angles(expr) > SEARCH_ANGLES:
         return _cleared(expr) if nested(expr) else expr
+    expr = expr.replace(_inverse_sum, _primitive_power)
     ring = default_ring(expr)
     p = ring.poly(expr)
     if not p:
         return sp.S.Zero
-    if len(p) <= 2 and not nested(expr):
-        return expr  # nothing to gain (the many small entries of a mass matrix)
+    if (len(p) <= 2 or len({mode for _, mode in p}) <= 1) and not nested(expr):
+        return expr  # one sine or cosine: the ring's layout is the form (a mass matrix entry)
     num, den = _split(ring, p)
     candidates: list[sp.Expr] = []
     if not nested(expr):
@@ -154,6 +168,26 @@ def _compact(expr: sp.Expr) -> sp.Expr:
         den = sp.Integer(ratio.q) * drest
     candidates.append(_quotient(n_expr, den))
     return _smallest(candidates)
+
+
+def _inverse_sum(e: sp.Basic) -> bool:
+    return bool(e.is_Pow and e.exp.is_negative and e.base.is_Add)
+
+
+def _primitive_power(e: sp.Expr) -> sp.Expr:
+    """(a/3 + b)^−k as 3^k (a + 3b)^−k: no fraction inside a denominator, and equal
+    denominators written alike (expanded) so that they combine."""
+    n, d = sp.fraction(sp.together(e.base, deep=False))
+    c, primitive = sp.expand(n).as_content_primitive()
+    return sp.Mul(c**e.exp, primitive**e.exp, d ** (-e.exp))
+
+
+def _angles(expr: sp.Expr) -> int:
+    """How many symbols stand inside sines and cosines."""
+    found: set[sp.Basic] = set()
+    for f in expr.atoms(sp.sin, sp.cos):
+        found |= f.args[0].free_symbols
+    return len(found)
 
 
 def _cleared(expr: sp.Expr) -> sp.Expr:
@@ -197,22 +231,14 @@ def _split(ring: Ring, p: Poly) -> tuple[Poly, sp.Expr]:
         num = {k: int(v) // common for k, v in num.items()}
         scale //= common
     den_factors = [sp.Integer(scale)]
-    extra: list[sp.Expr] = []
     for i, e in sorted(low.items()):
         base = ring.atoms[i]
-        if base.is_Add and nested(base):  # 1/(a + b/2) = 2/(2a + b)
-            bn, bd = sp.fraction(sp.together(base, deep=False))
-            den_factors.append(bn ** (-e))
-            extra.append(bd ** (-e))
-        else:
-            den_factors.append(_display_atom(base) ** (-e))
-    if extra:
-        num = ring.mul(num, ring.poly(sp.Mul(*extra)))
+        den_factors.append(_display_atom(base) ** (-e))
     return num, sp.Mul(*den_factors)
 
 
 def _display_atom(base: sp.Expr) -> sp.Expr:
-    if base.is_Add and ops(base) <= COMPACT_BUDGET:
+    if base.is_Add and not _larger_than(base, NODE_BUDGET):
         return _compact(base)
     return base
 
@@ -331,7 +357,7 @@ def _bases(ring: Ring, num: Poly) -> list[list[dict[int, int]]]:
     """Choices of base angles (unimodular integer combinations of the angle symbols)."""
     freqs = _frequencies(num)
     symbols = sorted({i for f in freqs for i, _ in f})
-    if not symbols or len(symbols) > 5:
+    if not symbols or len(symbols) > FOLD_ANGLES:
         return []
     if any(Fraction(x).denominator != 1 for f in freqs for _, x in f):
         return []
@@ -486,7 +512,12 @@ def collected(ring: Ring, expr: sp.Expr) -> sp.Expr:
     parts = []
     for state, params in groups.items():
         poly = sp.Add(*params)
-        if len(params) > 1 and len(params) <= FACTOR_TERMS:
-            poly = sp.factor(poly)
+        if 1 < len(params) <= FACTOR_TERMS:
+            got = _FACTORED.get(poly)
+            if got is None:
+                got = sp.factor(poly)
+                if len(_FACTORED) < _CACHE_SIZE:
+                    _FACTORED[poly] = got
+            poly = got
         parts.append(_keep(poly, state))
     return sp.Add(*parts)

@@ -42,6 +42,9 @@ SEARCH_ANGLES = 4
 FOLD_ANGLES = 3
 #: At most this many choices of base angles are folded into.
 MAX_BASES = 3
+#: A form replaces the derivation's own (one fraction level already) only when it is shorter by
+#: more than this many operations (``m l̈ − l m θ̇² − g m cos θ + k l`` stays as it is).
+MARGIN = 1
 #: Common factors are searched among groups of terms of sums up to this many terms.
 GROUP_TERMS = 64
 
@@ -90,7 +93,7 @@ def _display(expr: sp.Expr) -> sp.Expr:
             # affine in the accelerations (constant partial derivatives): expr = Σ c·a + rest
             parts = [_keep(_compact(c), a) for c, a in zip(coefficients, leading, strict=True)]
             split = sp.Add(*parts, _compact(rest))
-            return split if nested(expr) else _smallest([expr, split])
+            return split if nested(expr) else _rather(expr, split)
     return _compact(expr)
 
 
@@ -156,8 +159,6 @@ def _compact(expr: sp.Expr) -> sp.Expr:
         return expr  # one sine or cosine: the ring's layout is the form (a mass matrix entry)
     num, den = _split(ring, p)
     candidates: list[sp.Expr] = []
-    if not nested(expr):
-        candidates.append(expr)
     n_expr = _smallest(_numerators(ring, num))
     # a number common to the chosen numerator's terms cancels against the denominator's
     content, primitive = n_expr.as_content_primitive()
@@ -167,7 +168,13 @@ def _compact(expr: sp.Expr) -> sp.Expr:
         n_expr = _keep(sp.Integer(ratio.p), primitive) if ratio.p != 1 else primitive
         den = sp.Integer(ratio.q) * drest
     candidates.append(_quotient(n_expr, den))
-    return _smallest(candidates)
+    best = _smallest(candidates)
+    return best if nested(expr) else _rather(expr, best)
+
+
+def _rather(own: sp.Expr, other: sp.Expr) -> sp.Expr:
+    """The derivation's own form unless ``other`` is shorter by more than :data:`MARGIN`."""
+    return other if ops(other) < ops(own) - MARGIN else own
 
 
 def _inverse_sum(e: sp.Basic) -> bool:

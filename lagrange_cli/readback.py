@@ -17,7 +17,6 @@ from .expressions import parse_expression
 from .hamiltonian import momentum_symbol
 from .mechanics import Derivation
 
-
 #: The file's limits on one expression, times this: the tool's own output of a large system (a
 #: 20-link chain's mass matrix) is far longer than anything a person writes in a file.
 READ_SCALE = 200

@@ -2,7 +2,8 @@
 
 Exit status: 0 success; 1 a check found differences or a file failed in a batch; 2 bad input
 or usage (``FILE:LINE:COL: error: message`` on stderr); 3 an internal error (one line; the
-traceback with ``--traceback``); 130 interrupted. stdout carries only data; warnings, notes and
+traceback with ``--traceback``); 4 stopped by ``--timeout``; 5 stopped by the memory bound
+(:mod:`lagrange_cli.limits`); 130 interrupted. stdout carries only data; warnings, notes and
 summaries go to stderr. SymPy is imported only inside commands that need it, so ``--help`` is fast.
 """
 
@@ -22,11 +23,14 @@ EXIT_OK = 0
 EXIT_FAILED = 1
 EXIT_INPUT = 2
 EXIT_INTERNAL = 3
+EXIT_TIMEOUT = 4
+EXIT_MEMORY = 5
 EXIT_INTERRUPTED = 130
 
 EXIT_CODES_HELP = (
     "Exit status: 0 success; 1 check failed or some file failed; 2 bad input or usage "
-    "(FILE:LINE:COL: error: ...); 3 internal error; 130 interrupted."
+    "(FILE:LINE:COL: error: ...); 3 internal error; 4 timed out (--timeout); 5 out of memory "
+    "(more than 2 GiB); 130 interrupted."
 )
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -42,8 +46,20 @@ def report_errors(function: F) -> F:
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         context = click.get_current_context()
         traceback = bool(context.find_root().params.get("traceback"))
+        from . import limits
+
         try:
             return function(*args, **kwargs)
+        except limits.TimedOut as error:
+            click.echo(f"{_where(kwargs)}: error: {error}", err=True)
+            sys.exit(EXIT_TIMEOUT)
+        except limits.OutOfMemory as error:
+            click.echo(f"{_where(kwargs)}: error: {error}", err=True)
+            sys.exit(EXIT_MEMORY)
+        except MemoryError:
+            message = limits.memory_message(limits.failed_phase())
+            click.echo(f"{_where(kwargs)}: error: {message}", err=True)
+            sys.exit(EXIT_MEMORY)
         except InputError as error:
             for diagnostic in error.diagnostics:
                 click.echo(str(diagnostic), err=True)
@@ -78,6 +94,37 @@ def report_errors(function: F) -> F:
             sys.exit(EXIT_INTERNAL)
 
     return wrapper  # type: ignore[return-value]
+
+
+def _where(kwargs: dict[str, Any]) -> str:
+    """The file a command was working on, for a one-line message."""
+    from . import limits
+
+    file = limits.current_file() or kwargs.get("file")
+    return display_name(file) if isinstance(file, str) else "lagrange"
+
+
+def timeout_option(function: F) -> F:
+    """``--timeout SECONDS`` (past it: one line, exit 4), and the memory bound (exit 5).
+
+    Put it just under :func:`report_errors`, which turns the stop into the message.
+    """
+
+    @functools.wraps(function)
+    def wrapper(*args: Any, timeout: float | None = None, **kwargs: Any) -> Any:
+        from . import limits
+
+        with limits.time_limit(timeout), limits.memory_limit():
+            return function(*args, **kwargs)
+
+    option = click.option(
+        "--timeout",
+        type=click.FloatRange(min=0, min_open=True),
+        default=None,
+        metavar="SECONDS",
+        help="Stop after SECONDS with one line and exit status 4 (default: no limit).",
+    )
+    return option(wrapper)  # type: ignore[return-value]
 
 
 def warn(where: str, message: str) -> None:
@@ -203,6 +250,7 @@ def display_name(file: str) -> str:
     help="Solved accelerations, or M(q) q̈ = F(q, q̇, t) (a matrix in LaTeX).",
 )
 @report_errors
+@timeout_option
 def derive(
     file: str,
     fmt: str | None,

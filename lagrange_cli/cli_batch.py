@@ -17,7 +17,7 @@ from types import FrameType
 
 import click
 
-from .cli import EXIT_CODES_HELP, EXIT_INPUT, EXIT_OK, report_errors
+from .cli import EXIT_CODES_HELP, EXIT_INPUT, EXIT_OK, report_errors, timeout_option
 
 
 def _formats(ctx: click.Context, param: click.Parameter, value: str) -> tuple[str, ...]:
@@ -229,6 +229,7 @@ def batch(
 )
 @click.option("-v", "--verbose", is_flag=True, help="Name each file that passes.")
 @report_errors
+@timeout_option
 def check(
     paths: tuple[str, ...], exclude: tuple[str, ...], strict_units: bool, verbose: bool
 ) -> None:
@@ -239,10 +240,12 @@ def check(
     pre-commit (see .pre-commit-hooks.yaml).
     """
     from . import batch as core
+    from . import limits
 
     bad = False
     for job in core.discover(paths, exclude):
-        diagnostics = core.check_file(job.source, strict_units)
+        with limits.working_on(job.source):
+            diagnostics = core.check_file(job.source, strict_units)
         for diagnostic in diagnostics:
             click.echo(str(diagnostic), err=True)
         if any(d.severity == "error" for d in diagnostics):

@@ -13,6 +13,7 @@ from typing import Any
 
 import click
 
+from . import limits
 from .cli import (
     EXIT_CODES_HELP,
     display_name,
@@ -20,6 +21,7 @@ from .cli import (
     output_format,
     output_options,
     report_errors,
+    timeout_option,
     warn,
 )
 from .errors import Diagnostic, InputError, Location
@@ -119,6 +121,7 @@ def parse_settings(assignments: Sequence[str], system: Any) -> dict[Any, Any]:
 )
 @output_options
 @report_errors
+@timeout_option
 def modes(
     file: str,
     about: tuple[str, ...],
@@ -150,8 +153,10 @@ def modes(
         warn(where, note)
     point = parse_about(about, derivation) if about else None
     try:
-        analysis = analyse(derivation, about=point, settings=settings)
+        with limits.phase("finding the equilibria and normal modes"):
+            analysis = analyse(derivation, about=point, settings=settings)
     except NotAnEquilibrium as error:
         raise InputError(Location("--about " + ",".join(about)), str(error)) from None
-    text = render(derivation, fmt, standalone=standalone, sections=sections(analysis, fmt))
+    with limits.phase("printing the analysis"):
+        text = render(derivation, fmt, standalone=standalone, sections=sections(analysis, fmt))
     emit(text, output)

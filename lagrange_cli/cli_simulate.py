@@ -13,7 +13,8 @@ from typing import TYPE_CHECKING
 
 import click
 
-from .cli import EXIT_CODES_HELP, emit, report_errors, warn
+from . import limits
+from .cli import EXIT_CODES_HELP, emit, report_errors, timeout_option, warn
 from .errors import InputError, Location
 
 if TYPE_CHECKING:
@@ -93,6 +94,7 @@ def _derive(file: str, solve: str) -> Derivation:
     help="Plot coordinates, phase portrait and paths to PNG (no value: show a window).",
 )
 @report_errors
+@timeout_option
 def simulate(
     file: str,
     t_end: float,
@@ -129,16 +131,20 @@ def simulate(
         system, assignments, needed=numeric.needed_parameters(derivation)
     )
     y0 = numeric.resolve_initial(system, initial)
-    model = numeric.build_model(derivation, values)
-    result = sim.simulate(model, y0, t_end, dt, method=method, rtol=rtol, atol=atol)
+    with limits.phase("compiling the right-hand side"):
+        model = numeric.build_model(derivation, values)
+    with limits.phase("integrating the motion"):
+        result = sim.simulate(model, y0, t_end, dt, method=method, rtol=rtol, atol=atol)
     where = "<stdin>" if file == "-" else file
     for message in result.messages:
         warn(where, message)
-    text = sim.write_result(result, output)
+    with limits.phase("writing the result"):
+        text = sim.write_result(result, output)
     if text is not None:
         click.echo(text, nl=False)
     if plot_path is not None:
-        sim.plot(result, plot_path or None)
+        with limits.phase("plotting"):
+            sim.plot(result, plot_path or None)
     click.echo(result.summary(), err=True)
 
 
@@ -154,6 +160,7 @@ def simulate(
 @_SOLVE
 @_OUTPUT
 @report_errors
+@timeout_option
 def codegen(file: str, language: str, solve: str, output: str | None) -> None:
     """Emit the ODE right-hand side rhs(t, y, params) of FILE in a programming language.
 
@@ -172,7 +179,9 @@ def codegen(file: str, language: str, solve: str, output: str | None) -> None:
                 Location(str(output)),
                 f"an Octave function file must be named like a function, not '{name}'",
             )
-    emit(generate(derivation, language, name=name), output)
+    with limits.phase("generating code"):
+        text = generate(derivation, language, name=name)
+    emit(text, output)
 
 
 @click.command(epilog=EXIT_CODES_HELP)
@@ -182,6 +191,7 @@ def codegen(file: str, language: str, solve: str, output: str | None) -> None:
 @_SOLVE
 @_OUTPUT
 @report_errors
+@timeout_option
 def animate(
     file: str,
     assignments: tuple[str, ...],
@@ -197,4 +207,6 @@ def animate(
     from .animate import page
 
     derivation = _derive(file, solve)
-    emit(page(derivation, assignments, initial), output)
+    with limits.phase("generating the page"):
+        text = page(derivation, assignments, initial)
+    emit(text, output)

@@ -19,12 +19,18 @@ def document(
     steps: bool = False,
 ) -> str:
     """The full output of ``lagrange derive`` for ``derivation`` in format ``fmt``."""
+    from . import limits
     from .conserved import derive_sections
     from .render import render
 
-    sections = derive_sections(derivation, fmt, hamiltonian=hamiltonian)
+    with limits.phase(
+        "forming the Hamiltonian" if hamiltonian else "finding the conserved quantities"
+    ):
+        sections = derive_sections(derivation, fmt, hamiltonian=hamiltonian)
     if steps:
         from .steps import render_steps
 
-        return render_steps(derivation, fmt, standalone=standalone, sections=sections)
-    return render(derivation, fmt, standalone=standalone, sections=sections)
+        with limits.phase("writing the steps of the derivation"):
+            return render_steps(derivation, fmt, standalone=standalone, sections=sections)
+    with limits.phase("printing the equations"):
+        return render(derivation, fmt, standalone=standalone, sections=sections)

@@ -37,7 +37,8 @@ from fractions import Fraction
 
 import sympy as sp
 
-from . import rigid3d
+from . import limits, rigid3d
+from .errors import InputError, Location
 from .model import System
 from .simplification import Budget, equation, quotient, readable
 from .symbols import State, multiplier
@@ -105,19 +106,34 @@ def kinetic_energy(system: System) -> sp.Expr:
 
 
 def _components(system: System) -> list[tuple[sp.Expr, sp.Expr]]:
-    out: list[tuple[sp.Expr, sp.Expr]] = []
+    return [(weight, c) for weight, c, _ in _labelled_components(system)]
+
+
+def _labelled_components(system: System) -> list[tuple[sp.Expr, sp.Expr, str]]:
+    """(weight, component, what it is) of every body: "position of 'bob'", "angle of 'rod'"."""
+    out: list[tuple[sp.Expr, sp.Expr, str]] = []
     for body in system.bodies:
-        out.extend((body.mass, x) for x in body.position)
+        out.extend((body.mass, x, f"position of '{body.name}'") for x in body.position)
         if body.inertia is not None and body.angle is not None:
-            out.append((body.inertia, body.angle))
+            out.append((body.inertia, body.angle, f"angle of '{body.name}'"))
     return out
+
+
+def location_of(system: System, what: str | None) -> Location:
+    """Where ``what`` ("definition 'b'", "potential") is written in the system's file."""
+    if what is not None and what in system.locations:
+        return system.locations[what]
+    return Location(system.source.name if system.source is not None else system.name)
 
 
 def make_ring(system: System) -> Ring:
     """The polynomial ring of ``system``: its state symbols are the variables."""
     s = system.state
     lambdas = [multiplier(j + 1) for j in range(len(system.constraints))]
-    return Ring(state=[s.time, *s.q, *s.qd, *s.qdd, *lambdas], angles=s.q)
+    ring = Ring(state=[s.time, *s.q, *s.qd, *s.qdd, *lambdas], angles=s.q)
+    for name, expr in system.definitions:  # a definition that grows too large is named
+        ring.labels.setdefault(expr, f"definition '{name}'")
+    return ring
 
 
 def _dt(ring: Ring, s: State, p: Poly) -> Poly:
@@ -149,38 +165,68 @@ def _form(ring: Ring, system: System) -> tuple[list[list[Poly]], list[Poly], Pol
     n = s.n
     M: list[list[Poly]] = [[{} for _ in range(n)] for _ in range(n)]
     F: list[Poly] = [{} for _ in range(n)]
-    extra = ring.poly(system.kinetic + rigid3d.rotational_energy(system))
+    with limits.subject("kinetic energy"):
+        extra = ring.poly(system.kinetic + rigid3d.rotational_energy(system))
     T: Poly = dict(extra)
-    general = add_into_copy(extra, ring.poly(system.potential), -1)
+    with limits.subject("potential"):
+        general = add_into_copy(extra, ring.poly(system.potential), -1)
     moving = set(s.q) | set(s.qd) | {s.time}
-    for weight, c in _components(system):
-        cp = ring.poly(c)
-        if weight.free_symbols & moving:
-            rate = _dt(ring, s, cp)
-            energy = ring.mul(ring.poly(weight / 2), ring.mul(rate, rate))
-            add_into(general, energy)
-            add_into(T, energy)
+    for weight, c, what in _labelled_components(system):
+        with limits.subject(what):
+            _add_component(ring, system, weight, ring.poly(c), M, F, T, general, moving)
+    with limits.subject("the Lagrangian"):
+        _finish_form(ring, system, M, F, T, general)
+    return M, F, T
+
+
+def _add_component(
+    ring: Ring,
+    system: System,
+    weight: sp.Expr,
+    cp: Poly,
+    M: list[list[Poly]],
+    F: list[Poly],
+    T: Poly,
+    general: Poly,
+    moving: set[sp.Symbol],
+) -> None:
+    """Add one component's ½ w ċ² to M, F and T (or to the general part of L)."""
+    s = system.state
+    n = s.n
+    if weight.free_symbols & moving:
+        rate = _dt(ring, s, cp)
+        energy = ring.mul(ring.poly(weight / 2), ring.mul(rate, rate))
+        add_into(general, energy)
+        add_into(T, energy)
+        return
+    w = ring.poly(weight)
+    J = [ring.diff(cp, q) for q in s.q]
+    velocity = ring.diff(cp, s.time)
+    for j, qd in zip(J, s.qd, strict=True):
+        if j:
+            add_into(velocity, ring.mul(j, ring.symbol(qd)))
+    if explicit := ring.diff(cp, s.time):  # ½ w (J q̇ + ∂c/∂t)²: the J q̇ part comes from M
+        rest = add_into_copy(velocity, explicit, -1)
+        add_into(T, ring.mul(w, ring.mul(rest, explicit)))
+        add_into(T, ring.mul(w, ring.mul(explicit, explicit)), Fraction(1, 2))
+    wa0 = ring.mul(w, _at_rest(ring, s, velocity))
+    for i in range(n):
+        if not J[i]:
             continue
-        w = ring.poly(weight)
-        J = [ring.diff(cp, q) for q in s.q]
-        velocity = ring.diff(cp, s.time)
-        for j, qd in zip(J, s.qd, strict=True):
-            if j:
-                add_into(velocity, ring.mul(j, ring.symbol(qd)))
-        if explicit := ring.diff(cp, s.time):  # ½ w (J q̇ + ∂c/∂t)²: the J q̇ part comes from M
-            rest = add_into_copy(velocity, explicit, -1)
-            add_into(T, ring.mul(w, ring.mul(rest, explicit)))
-            add_into(T, ring.mul(w, ring.mul(explicit, explicit)), Fraction(1, 2))
-        wa0 = ring.mul(w, _at_rest(ring, s, velocity))
-        for i in range(n):
-            if not J[i]:
-                continue
-            if wa0:
-                add_into(F[i], ring.mul(J[i], wa0), -1)
-            wj = ring.mul(w, J[i])
-            for k in range(i, n):
-                if J[k]:
-                    add_into(M[i][k], ring.mul(wj, J[k]))
+        if wa0:
+            add_into(F[i], ring.mul(J[i], wa0), -1)
+        wj = ring.mul(w, J[i])
+        for k in range(i, n):
+            if J[k]:
+                add_into(M[i][k], ring.mul(wj, J[k]))
+
+
+def _finish_form(
+    ring: Ring, system: System, M: list[list[Poly]], F: list[Poly], T: Poly, general: Poly
+) -> None:
+    """T of the components, the general rule for the rest of L, dissipation and forces."""
+    s = system.state
+    n = s.n
     for i in range(n):  # T of the components: ½ q̇ᵀ M q̇ (the rest was added above)
         for k in range(i, n):
             if M[i][k]:
@@ -196,15 +242,16 @@ def _form(ring: Ring, system: System) -> tuple[list[list[Poly]], list[Poly], Pol
                     add_into(M[i][k], ring.diff(p[i], s.qd[k]))
                 add_into(F[i], ring.mul(ring.diff(p[i], s.q[k]), ring.symbol(s.qd[k])), -1)
     if system.dissipation != 0:
-        R = ring.poly(system.dissipation)
-        for i in range(n):
-            add_into(F[i], ring.diff(R, s.qd[i]), -1)
+        with limits.subject("dissipation"):
+            R = ring.poly(system.dissipation)
+            for i in range(n):
+                add_into(F[i], ring.diff(R, s.qd[i]), -1)
     for i in range(n):
-        add_into(F[i], ring.poly(system.forces[i]))
+        with limits.subject(f"force on '{s.q[i].name}'"):
+            add_into(F[i], ring.poly(system.forces[i]))
     for i in range(n):
         for k in range(i):
             M[i][k] = M[k][i]
-    return M, F, T
 
 
 def equations_of_motion(system: System) -> tuple[sp.Matrix, sp.Matrix]:
@@ -239,6 +286,18 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     """
     if solve not in ("always", "auto", "never"):
         raise ValueError(f"solve must be 'always', 'auto' or 'never', not {solve!r}")
+    with limits.metered():
+        try:
+            return _derive(system, solve, simplify)
+        except limits.TooLarge as error:
+            raise InputError(
+                location_of(system, error.subject),
+                f"{error.message}: too large to derive (simplify it or introduce a coordinate;"
+                " see 'Limits' in docs/system-file.md)",
+            ) from None
+
+
+def _derive(system: System, solve: str, simplify: bool) -> Derivation:
     timer = _Timer()
     s = system.state
     n = s.n
@@ -247,32 +306,35 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     ring = make_ring(system)
 
     def show(p: Poly) -> sp.Expr:
+        limits.show(ring.nodes(p))  # the printed size, checked before it is laid out
         return readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
 
-    with timer("form"):
+    with timer("form"), limits.phase("expanding the Lagrangian"):
         M, F, Tp = _form(ring, system)
-        Up = ring.poly(system.potential)
+        with limits.subject("potential"):
+            Up = ring.poly(system.potential)
         Lp = add_into_copy(Tp, Up, -1)
         lambdas = tuple(multiplier(j + 1) for j in range(len(system.constraints)))
         A: list[list[Poly]] = []
         b: list[Poly] = []
-        for f in system.constraints:
-            fp = ring.poly(f)
-            row = [ring.diff(fp, q) for q in s.q]
-            rate = ring.diff(fp, s.time)
-            for a, qd in zip(row, s.qd, strict=True):
-                add_into(rate, ring.mul(a, ring.symbol(qd)))
-            A.append(row)
-            b.append(_at_rest(ring, s, rate))
+        for number, f in enumerate(system.constraints, start=1):
+            with limits.subject(f"constraint {number}"):
+                fp = ring.poly(f)
+                row = [ring.diff(fp, q) for q in s.q]
+                rate = ring.diff(fp, s.time)
+                for a, qd in zip(row, s.qd, strict=True):
+                    add_into(rate, ring.mul(a, ring.symbol(qd)))
+                A.append(row)
+                b.append(_at_rest(ring, s, rate))
 
-    with timer("tidy"):
+    with timer("tidy"), limits.phase("laying out the mass matrix and forcing"):
         M_expr = sp.ImmutableMatrix(n, n, [show(M[i][k]) for i in range(n) for k in range(n)])
         F_expr = sp.ImmutableMatrix(n, 1, [show(F[i]) for i in range(n)])
         A_expr = sp.ImmutableMatrix(len(A), n, [show(a) for row in A for a in row])
         b_expr = sp.ImmutableMatrix(len(b), 1, [show(x) for x in b])
         kinetic, potential, lagrangian = show(Tp), show(Up), show(Lp)
 
-    with timer("equations"):
+    with timer("equations"), limits.phase("forming the Euler–Lagrange equations"):
         equations = []
         for i in range(n):
             r: Poly = {}
@@ -284,15 +346,26 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
                 if A[j][i]:
                     add_into(r, ring.mul(A[j][i], ring.symbol(lam)), -1)
             order = [s.qdd[i], *[a for a in s.qdd if a != s.qdd[i]]]
-            equations.append(equation(ring, r, order, s.q, budget) if simplify else show(r))
+            if simplify:
+                limits.show(ring.nodes(r))
+                equations.append(equation(ring, r, order, s.q, budget))
+            else:
+                equations.append(show(r))
 
     accelerations: dict[sp.Symbol, sp.Expr] | None = None
     status = "solved"
     if solve == "never":
         status = "not requested"
     else:
-        with timer("solve"):
+        with timer("solve"), limits.phase("solving for the accelerations"):
             solved = _cramer(ring, M, F, A, b, auto=solve == "auto")
+        if isinstance(solved, tuple):
+            shown = sum(ring.nodes(p) for p in (*solved[0], *solved[1]))
+            if not limits.room_to_show(shown):
+                solved = (
+                    f"explicit accelerations were not formed: they would print more than"
+                    f" {limits.MAX_SHOWN:,} tree nodes; showing the mass-matrix form M q̈ = F"
+                )
         if solved is None:
             status = "singular"
             notes.append(
@@ -304,7 +377,7 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
             notes.append(solved)
         else:
             numerators, denominators = solved
-            with timer("simplify"):
+            with timer("simplify"), limits.phase("simplifying the accelerations"):
                 values = [
                     quotient(ring, num, den, budget)
                     if simplify
@@ -397,6 +470,11 @@ def _cramer(
         return (
             f"explicit accelerations were not formed: their expansion exceeds {error.terms}"
             f" terms (budget {EXPANSION_BUDGET}); showing the mass-matrix form M q̈ = F"
+        )
+    except limits.TooLarge as error:
+        return (
+            f"explicit accelerations were not formed: their expansion {error.growth};"
+            " showing the mass-matrix form M q̈ = F"
         )
     return numerators, [det] * n
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import sympy as sp
 
+from . import limits
 from .errors import Collector, InputError, Location
 from .expressions import expression_size, names_in, parse_expression, suggest, to_float
 from .schema import BodySpec, ParameterSpec, Spec, Text, validate
@@ -71,6 +72,9 @@ class System:
     source: Source | None = field(default=None, compare=False)
     #: name -> unit string for time, coordinates, velocities and parameters (issue 7)
     units: dict[str, str] = field(default_factory=dict, hash=False)
+    #: where each part is written ("definition 'b'", "position of 'bob'", "potential",
+    #: "constraint 1"), for messages about what grew too large in the derivation
+    locations: dict[str, Location] = field(default_factory=dict, hash=False, compare=False)
 
     @property
     def coordinates(self) -> tuple[sp.Symbol, ...]:
@@ -87,9 +91,10 @@ class System:
 
 def load_system(path: str | Path) -> System:
     """Read, validate and build the system in file ``path`` (``-`` for standard input)."""
-    source = read_source(str(path))
-    stem = "stdin" if str(path) == "-" else Path(path).stem
-    return parse_system(source.text, source.name, default_name=stem)
+    with limits.phase("reading the system file"):
+        source = read_source(str(path))
+        stem = "stdin" if str(path) == "-" else Path(path).stem
+        return parse_system(source.text, source.name, default_name=stem)
 
 
 def parse_system(text: str, filename: str = "<string>", default_name: str | None = None) -> System:
@@ -118,6 +123,7 @@ class _Builder:
         self.later: dict[str, Text] = {}
         self.uses: dict[str, set[str]] = {}
         self.in_cycle: set[str] = set()
+        self.locations: dict[str, Location] = {}
 
     def loc(self, text: Text) -> Location:
         if text.offset:
@@ -182,32 +188,33 @@ class _Builder:
         self.uses = {d.value: names_in(e.value) for d, e in spec.definitions}
 
         definitions = []
-        for name_text, expr_text in spec.definitions:
-            name = name_text.value
-            if not self.claim(name_text, "a definition"):
-                continue
-            expr = None
-            if name not in self.in_cycle:  # else the cycle is reported where it was found
-                expr = self.expr(expr_text, f"definition '{name}'", self_name=name)
-            self.later.pop(name, None)
-            if (
-                expr is not None
-                and expression_size(expr, MAX_DEFINITION_SIZE) > MAX_DEFINITION_SIZE
-            ):
-                self.errors.error(
-                    self.loc(expr_text),
-                    f"definition '{name}' grows beyond {MAX_DEFINITION_SIZE} terms once earlier"
-                    " definitions are substituted (introduce a coordinate or simplify)",
-                )
+        with limits.phase("substituting definitions"):
+            for name_text, expr_text in spec.definitions:
+                name = name_text.value
+                if not self.claim(name_text, "a definition"):
+                    continue
                 expr = None
-            if expr is None:
-                stand_in = sp.Dummy(name)
-                self.poisoned.add(stand_in)
-                expr = stand_in
-            else:
-                definitions.append((name, expr))
-            self.scope[name] = expr
-            self.static_scope[name] = expr
+                if name not in self.in_cycle:  # else the cycle is reported where it was found
+                    expr = self.expr(expr_text, f"definition '{name}'", self_name=name)
+                self.later.pop(name, None)
+                if (
+                    expr is not None
+                    and expression_size(expr, MAX_DEFINITION_SIZE) > MAX_DEFINITION_SIZE
+                ):
+                    self.errors.error(
+                        self.loc(expr_text),
+                        f"definition '{name}' grows beyond {MAX_DEFINITION_SIZE} terms once earlier"
+                        " definitions are substituted (introduce a coordinate or simplify)",
+                    )
+                    expr = None
+                if expr is None:
+                    stand_in = sp.Dummy(name)
+                    self.poisoned.add(stand_in)
+                    expr = stand_in
+                else:
+                    definitions.append((name, expr))
+                self.scope[name] = expr
+                self.static_scope[name] = expr
         self.later = {}
 
         particles = tuple(b for b in (self.body(s) for s in spec.particles) if b is not None)
@@ -239,11 +246,12 @@ class _Builder:
             expr = self.expr(expr_text, f"force on '{coord.value}'", velocities=True)
             if expr is not None:
                 forces[index[coord.value]] = expr
-        constraints = []
+        constraints: list[sp.Expr] = []
         for c in spec.constraints:
             expr = self.expr(c, "constraint", velocities=False)
             if expr is None:
                 continue
+            self.locations.setdefault(f"constraint {len(constraints) + 1}", self.loc(c))
             if not expr.free_symbols & set(state.q):
                 self.errors.error(
                     self.loc(c),
@@ -279,6 +287,7 @@ class _Builder:
             description=spec.description,
             source=self.source,
             units=units,
+            locations=self.locations,
         )
 
     # -- expressions ---------------------------------------------------------------------------
@@ -349,6 +358,7 @@ class _Builder:
         except InputError as error:
             self.errors.extend(error)
             return None
+        self.locations.setdefault(what, self.loc(text))
         free = expr.free_symbols
         if free & self.poisoned:
             return None  # uses a definition that failed: already reported

@@ -26,6 +26,8 @@ from math import gcd
 
 import sympy as sp
 
+from . import limits
+
 Coeff = int | Fraction
 Mono = tuple[tuple[int, int], ...]  # (atom id, nonzero exponent), sorted by id
 Freq = tuple[tuple[int, Coeff], ...]  # (symbol id, nonzero multiplier), first one positive
@@ -37,6 +39,9 @@ COS, SIN = 0, 1
 #: A parameter polynomial is offered to ``sympy.factor`` only up to these sizes.
 FACTOR_TERMS = 8
 FACTOR_VARIABLES = 4
+#: The argument of an opaque atom (``sqrt(...)``, ``exp(...)``) is laid out by comparing
+#: candidate forms only up to this many terms.
+CANONICAL_TERMS = 120
 ONE: Mode = (COS, ())
 UNIT: Mono = ()
 
@@ -111,6 +116,9 @@ def _freq_combine(a: Freq, b: Freq, sign: int) -> tuple[Freq, int]:
 
 
 _HALF = Fraction(1, 2)
+#: Extra term products charged for a product of two sines or cosines (see :func:`mul`).
+TRIG_COST = 4
+MODE_CACHE_SIZE = 200_000
 _MODE_CACHE: dict[tuple[Mode, Mode], tuple[tuple[Mode, Coeff], ...]] = {}
 
 
@@ -151,28 +159,60 @@ def _mode_mul(a: Mode, b: Mode) -> tuple[tuple[Mode, Coeff], ...]:
         else:
             out.pop(mode, None)
     result = tuple((m, _norm(c)) for m, c in out.items())
+    if len(_MODE_CACHE) > MODE_CACHE_SIZE:  # many angles to high powers: bound the memory
+        _MODE_CACHE.clear()
     _MODE_CACHE[(a, b)] = result
     return result
+
+
+_DOUBLED: dict[tuple[Mode, Mode], tuple[tuple[Mode, int], ...]] = {}
+
+
+def _mode_mul_doubled(a: Mode, b: Mode) -> tuple[tuple[Mode, int], ...]:
+    """:func:`_mode_mul` with coefficients doubled (integers: ±1 for each half, 2 for a 1)."""
+    got = _DOUBLED.get((a, b))
+    if got is None:
+        got = tuple((m, int(2 * c)) for m, c in _mode_mul(a, b))
+        if len(_DOUBLED) > MODE_CACHE_SIZE:
+            _DOUBLED.clear()
+        _DOUBLED[(a, b)] = got
+    return got
+
+
+def _half(c: Coeff) -> Coeff:
+    if isinstance(c, int):
+        return c >> 1 if not c & 1 else Fraction(c, 2)
+    return _norm(c / 2)
 
 
 def mul(p: Mapping[Key, Coeff], q: Mapping[Key, Coeff]) -> Poly:
     """The product of two polynomials."""
     if len(p) > len(q):
         p, q = q, p
+    # the size budget, charged before the work: a product of two sines or cosines costs about
+    # five times a product of monomials (two terms, rational halves, a new pair of angles)
+    trig_p = sum(1 for _, mode in p if mode != ONE)
+    trig_q = sum(1 for _, mode in q if mode != ONE) if trig_p else 0
+    limits.charge(len(p) * len(q) + TRIG_COST * trig_p * trig_q)
     out: Poly = {}
     get = out.get
     for (ma, ka), ca in p.items():
+        if len(out) > limits.MAX_TERMS:
+            limits.check_terms(len(out))
         for (mb, kb), cb in q.items():
             mono = _merge_mono(ma, mb)
             c = ca * cb
-            for mode, f in _mode_mul(ka, kb):
+            # coefficients are accumulated doubled, so that the halves of the product-to-sum
+            # formulas stay integers (exact rationals are several times slower)
+            for mode, f in _mode_mul_doubled(ka, kb):
                 key = (mono, mode)
                 v = get(key, 0) + c * f
                 if v:
                     out[key] = v
                 else:
                     out.pop(key, None)
-    return {k: _norm(c) for k, c in out.items()}
+    limits.check_terms(len(out))
+    return {k: _half(c) for k, c in out.items()}
 
 
 def power(p: Poly, n: int) -> Poly:
@@ -210,6 +250,9 @@ class Ring:
         self._cosine_of: dict[int, int] = {}  # opaque cos(X) atom -> sin(X) atom
         self._factored: dict[tuple[tuple[Coeff, Mono], ...], sp.Expr] = {}
         self._expr_cache: dict[object, sp.Expr] = {}
+        self._atom_nodes: list[int] = []
+        #: expression -> what it is ("definition 'b'"), named when its expansion is too large
+        self.labels: dict[sp.Expr, str] = {}
         for a in angles:  # coordinates first: their order fixes the sign of sin(θ1 − θ2)
             self.atom(a)
 
@@ -222,6 +265,7 @@ class Ring:
             self.atoms.append(expr)
             self.index[expr] = i
             self._constant.append(not (expr.free_symbols & self.state))
+            self._atom_nodes.append(_tree_size(expr))
         return i
 
     def mul(self, p: Mapping[Key, Coeff], q: Mapping[Key, Coeff]) -> Poly:
@@ -274,7 +318,12 @@ class Ring:
         got = self._memo.get(expr)
         if got is not None:
             return got
-        result = self._convert(expr)
+        label = self.labels.get(expr)
+        if label is None:
+            result = self._convert(expr)
+        else:
+            with limits.subject(label):
+                result = self._convert(expr)
         if len(self._memo) < 20_000:
             self._memo[expr] = result
         return result
@@ -307,7 +356,7 @@ class Ring:
                 return {(((root, int(exponent.p)),), ONE): 1}
             return {(((self.atom(self._canonical_pow(base, exponent)), 1),), ONE): 1}
         if isinstance(e, sp.sin | sp.cos):
-            arg = self.expr(self.poly(e.args[0]))
+            arg = self._canonical(self.poly(e.args[0]))
             freq = self._freq(arg)
             if freq is None:
                 value = type(e)(arg)
@@ -326,13 +375,27 @@ class Ring:
                 return {(UNIT, (COS, f)): 1}
             return {(UNIT, (SIN, f)): flip}
         if e.args and isinstance(e, sp.Function):
-            canon = e.func(*[self.expr(self.poly(a)) for a in e.args])
+            canon = e.func(*[self._canonical(self.poly(a)) for a in e.args])
             if canon != e:
                 return self.poly(canon)
         return {(((self.atom(e), 1),), ONE): 1}
 
     def _canonical_pow(self, base: sp.Expr, exponent: sp.Expr) -> sp.Expr:
-        return sp.Pow(self.expr(self.poly(base)), exponent)
+        return sp.Pow(self._canonical(self.poly(base)), exponent)
+
+    def _canonical(self, p: Poly) -> sp.Expr:
+        """The canonical SymPy form of an atom's argument (no layouts compared when large)."""
+        return self.expr(p) if len(p) <= CANONICAL_TERMS else self.layout(p)
+
+    def nodes(self, p: Mapping[Key, Coeff]) -> int:
+        """About how many tree nodes ``p`` has as a SymPy expression (its printed size)."""
+        atom_nodes = self._atom_nodes
+        total = 1
+        for mono, mode in p:
+            total += 2 + len(mode[1])
+            for i, _ in mono:
+                total += 1 + atom_nodes[i]
+        return total
 
     def _inverse_power(self, pb: Poly, n: int) -> Poly:
         if not pb:
@@ -360,6 +423,7 @@ class Ring:
     # -- calculus ------------------------------------------------------------------------------
     def diff(self, p: Poly, s: sp.Symbol) -> Poly:
         """∂p/∂s, exactly."""
+        limits.charge(len(p))
         si = self.index.get(s)
         out: Poly = {}
         for (mono, mode), c in p.items():
@@ -389,7 +453,9 @@ class Ring:
             elif s not in a.free_symbols:
                 got = {}
             else:
-                got = self.poly(sp.diff(a, s))
+                derivative = sp.diff(a, s)
+                limits.charge_sympy(_tree_size(derivative, limits.MAX_SYMPY_NODES))
+                got = self.poly(derivative)
             self._datom[key] = got
         return got
 
@@ -569,6 +635,17 @@ class Ring:
                     if n <= best_ops:
                         current, best_ops, changed = candidate, n, True
         return current if changed else None
+
+
+def _tree_size(expr: sp.Basic, limit: int = 10**6) -> int:
+    """Nodes of ``expr``'s tree (counting stops just above ``limit``), without recursion."""
+    size = 0
+    stack = [expr]
+    while stack and size <= limit:
+        node = stack.pop()
+        size += 1
+        stack.extend(node.args)
+    return size
 
 
 Trig = tuple[tuple[int, Freq, int], ...]  # product of cos/sin(f)**n

@@ -35,8 +35,15 @@ from types import FrameType
 MAX_TERMS = 40_000
 #: Term products (one per sine or cosine produced) in the ring during one derivation.
 MAX_WORK = 1_000_000
-#: Tree nodes laid out for printing (energies, M, F, equations, accelerations) per derivation.
-MAX_SHOWN = 250_000
+#: Of :data:`MAX_WORK`, what explicit accelerations (Cramer's rule) may spend: past it the
+#: mass-matrix form is shown instead.
+MAX_SOLVE_WORK = 400_000
+#: Tree nodes laid out for printing (energies, M, F, equations, accelerations) per derivation:
+#: printing costs about as much as a node per ten bytes of output.
+MAX_SHOWN = 100_000
+#: The same, estimated from the polynomials before they are laid out (an upper bound, as
+#: laying out collects terms): laying out costs about as much as printing.
+MAX_LAYOUT = 400_000
 #: Tree nodes of SymPy derivatives of non-polynomial atoms, summed over one derivation.
 MAX_SYMPY_NODES = 200_000
 #: Resident memory a command may use (bytes): past it the command stops with one line.
@@ -65,8 +72,11 @@ class Meter:
     def __init__(self) -> None:
         self.work = 0
         self.shown = 0
+        self.layout = 0
         self.sympy_nodes = 0
         self.subjects: list[str] = []
+        self.cap = MAX_WORK  # lowered inside :func:`spending`
+        self.cap_note = ""
 
     def subject(self) -> str | None:
         return self.subjects[-1] if self.subjects else None
@@ -126,8 +136,26 @@ def charge(products: int) -> None:
             raise _fail(f"needs more than {MAX_WORK:,} term products to expand")
         return
     meter.work += products
-    if meter.work > MAX_WORK:
+    if meter.work > meter.cap:
+        if meter.cap_note:
+            raise _fail(meter.cap_note)
         raise _fail(f"needs more than {MAX_WORK:,} term products to expand")
+
+
+@contextlib.contextmanager
+def spending(limit: int, growth: str) -> Iterator[None]:
+    """Spend at most ``limit`` term products inside (a :class:`TooLarge` saying ``growth``)."""
+    meter = _meter
+    if meter is None:
+        yield
+        return
+    saved = meter.cap, meter.cap_note
+    if meter.work + limit < meter.cap:
+        meter.cap, meter.cap_note = meter.work + limit, growth
+    try:
+        yield
+    finally:
+        meter.cap, meter.cap_note = saved
 
 
 def charge_sympy(nodes: int) -> None:
@@ -140,21 +168,41 @@ def charge_sympy(nodes: int) -> None:
         raise _fail(f"has derivatives of more than {MAX_SYMPY_NODES:,} tree nodes")
 
 
-def room_to_show(nodes: int) -> bool:
-    """Whether ``nodes`` more tree nodes fit in :data:`MAX_SHOWN` (spent if they do)."""
+def room_to_show(nodes: int, estimated: bool = False) -> bool:
+    """Whether ``nodes`` more tree nodes fit in :data:`MAX_SHOWN` (spent if they do).
+
+    ``estimated``: nodes estimated before the layout, counted against :data:`MAX_LAYOUT`.
+    """
     meter = _meter
+    limit = MAX_LAYOUT if estimated else MAX_SHOWN
     if meter is None:
-        return nodes <= MAX_SHOWN
-    if meter.shown + nodes > MAX_SHOWN:
+        return nodes <= limit
+    spent = (meter.layout if estimated else meter.shown) + nodes
+    if spent > limit:
         return False
-    meter.shown += nodes
+    if estimated:
+        meter.layout = spent
+    else:
+        meter.shown = spent
     return True
 
 
-def show(nodes: int) -> None:
-    """Spend ``nodes`` of :data:`MAX_SHOWN`; refuse past it."""
-    if not room_to_show(nodes):
-        raise _fail(f"gives equations of more than {MAX_SHOWN:,} tree nodes to print")
+def show(nodes: int, estimated: bool = False) -> None:
+    """Spend ``nodes`` of :data:`MAX_SHOWN` (or :data:`MAX_LAYOUT`); refuse past it."""
+    if not room_to_show(nodes, estimated):
+        limit = MAX_LAYOUT if estimated else MAX_SHOWN
+        raise _fail(f"gives equations of more than {limit:,} tree nodes to print")
+
+
+def tree_size(expr: object, limit: int = 10**7) -> int:
+    """Nodes of a SymPy tree (counting stops just above ``limit``), without recursion."""
+    size = 0
+    stack = [expr]
+    while stack and size <= limit:
+        node = stack.pop()
+        size += 1
+        stack.extend(getattr(node, "args", ()))
+    return size
 
 
 # -- the phase tracker --------------------------------------------------------------------------

@@ -306,8 +306,10 @@ def _derive(system: System, solve: str, simplify: bool) -> Derivation:
     ring = make_ring(system)
 
     def show(p: Poly) -> sp.Expr:
-        limits.show(ring.nodes(p))  # the printed size, checked before it is laid out
-        return readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
+        limits.show(ring.nodes(p), estimated=True)  # the printed size, before the layout
+        shown = readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
+        limits.show(limits.tree_size(shown, limits.MAX_SHOWN))  # and after it
+        return shown
 
     with timer("form"), limits.phase("expanding the Lagrangian"):
         M, F, Tp = _form(ring, system)
@@ -347,8 +349,9 @@ def _derive(system: System, solve: str, simplify: bool) -> Derivation:
                     add_into(r, ring.mul(A[j][i], ring.symbol(lam)), -1)
             order = [s.qdd[i], *[a for a in s.qdd if a != s.qdd[i]]]
             if simplify:
-                limits.show(ring.nodes(r))
+                limits.show(ring.nodes(r), estimated=True)
                 equations.append(equation(ring, r, order, s.q, budget))
+                limits.show(limits.tree_size(equations[-1], limits.MAX_SHOWN))
             else:
                 equations.append(show(r))
 
@@ -358,13 +361,15 @@ def _derive(system: System, solve: str, simplify: bool) -> Derivation:
         status = "not requested"
     else:
         with timer("solve"), limits.phase("solving for the accelerations"):
-            solved = _cramer(ring, M, F, A, b, auto=solve == "auto")
+            growth = f"needs more than {limits.MAX_SOLVE_WORK:,} term products to expand"
+            with limits.spending(limits.MAX_SOLVE_WORK, growth):
+                solved = _cramer(ring, M, F, A, b, auto=solve == "auto")
         if isinstance(solved, tuple):
             shown = sum(ring.nodes(p) for p in (*solved[0], *solved[1]))
-            if not limits.room_to_show(shown):
+            if not limits.room_to_show(shown, estimated=True):
                 solved = (
                     f"explicit accelerations were not formed: they would print more than"
-                    f" {limits.MAX_SHOWN:,} tree nodes; showing the mass-matrix form M q̈ = F"
+                    f" {limits.MAX_LAYOUT:,} tree nodes; showing the mass-matrix form M q̈ = F"
                 )
         if solved is None:
             status = "singular"
@@ -384,7 +389,14 @@ def _derive(system: System, solve: str, simplify: bool) -> Derivation:
                     else ring.expr(num, readable=False) / ring.expr(den, readable=False)
                     for num, den in zip(numerators, denominators, strict=True)
                 ]
-            accelerations = dict(zip(s.q, values, strict=True))
+            if limits.room_to_show(sum(limits.tree_size(v, limits.MAX_SHOWN) for v in values)):
+                accelerations = dict(zip(s.q, values, strict=True))
+            else:
+                status = "skipped"
+                notes.append(
+                    f"explicit accelerations are not shown: they would print more than"
+                    f" {limits.MAX_SHOWN:,} tree nodes; showing the mass-matrix form M q̈ = F"
+                )
     notes.extend(budget.notes())
     return Derivation(
         system=system,
@@ -473,7 +485,7 @@ def _cramer(
         )
     except limits.TooLarge as error:
         return (
-            f"explicit accelerations were not formed: their expansion {error.growth};"
+            f"explicit accelerations were not formed: the expansion {error.growth};"
             " showing the mass-matrix form M q̈ = F"
         )
     return numerators, [det] * n

@@ -117,7 +117,7 @@ def _freq_combine(a: Freq, b: Freq, sign: int) -> tuple[Freq, int]:
 
 _HALF = Fraction(1, 2)
 #: Extra term products charged for a product of two sines or cosines (see :func:`mul`).
-TRIG_COST = 4
+TRIG_COST = 9
 MODE_CACHE_SIZE = 200_000
 _MODE_CACHE: dict[tuple[Mode, Mode], tuple[tuple[Mode, Coeff], ...]] = {}
 
@@ -190,7 +190,7 @@ def mul(p: Mapping[Key, Coeff], q: Mapping[Key, Coeff]) -> Poly:
     if len(p) > len(q):
         p, q = q, p
     # the size budget, charged before the work: a product of two sines or cosines costs about
-    # five times a product of monomials (two terms, rational halves, a new pair of angles)
+    # ten times a product of monomials (two terms, rational halves, a new pair of angles)
     trig_p = sum(1 for _, mode in p if mode != ONE)
     trig_q = sum(1 for _, mode in q if mode != ONE) if trig_p else 0
     limits.charge(len(p) * len(q) + TRIG_COST * trig_p * trig_q)
@@ -265,7 +265,7 @@ class Ring:
             self.atoms.append(expr)
             self.index[expr] = i
             self._constant.append(not (expr.free_symbols & self.state))
-            self._atom_nodes.append(_tree_size(expr))
+            self._atom_nodes.append(limits.tree_size(expr))
         return i
 
     def mul(self, p: Mapping[Key, Coeff], q: Mapping[Key, Coeff]) -> Poly:
@@ -391,8 +391,14 @@ class Ring:
         """About how many tree nodes ``p`` has as a SymPy expression (its printed size)."""
         atom_nodes = self._atom_nodes
         total = 1
-        for mono, mode in p:
-            total += 2 + len(mode[1])
+        for (mono, mode), c in p.items():
+            # a long number prints like a node per ten digits
+            digits = (
+                c.bit_length()
+                if isinstance(c, int)
+                else c.numerator.bit_length() + c.denominator.bit_length()
+            )
+            total += 2 + len(mode[1]) + digits // 32
             for i, _ in mono:
                 total += 1 + atom_nodes[i]
         return total
@@ -454,7 +460,7 @@ class Ring:
                 got = {}
             else:
                 derivative = sp.diff(a, s)
-                limits.charge_sympy(_tree_size(derivative, limits.MAX_SYMPY_NODES))
+                limits.charge_sympy(limits.tree_size(derivative, limits.MAX_SYMPY_NODES))
                 got = self.poly(derivative)
             self._datom[key] = got
         return got
@@ -635,17 +641,6 @@ class Ring:
                     if n <= best_ops:
                         current, best_ops, changed = candidate, n, True
         return current if changed else None
-
-
-def _tree_size(expr: sp.Basic, limit: int = 10**6) -> int:
-    """Nodes of ``expr``'s tree (counting stops just above ``limit``), without recursion."""
-    size = 0
-    stack = [expr]
-    while stack and size <= limit:
-        node = stack.pop()
-        size += 1
-        stack.extend(node.args)
-    return size
 
 
 Trig = tuple[tuple[int, Freq, int], ...]  # product of cos/sin(f)**n

@@ -1,0 +1,4 @@
+coordinates: [x, y]
+definitions: {a: (x + y + 1)**12, b: (a + x)**12}
+particles: {p: {mass: 1, position: [b, y]}}
+potential: x**2 + y**2

@@ -22,7 +22,7 @@ import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .errors import InputError, Location
 
@@ -202,7 +202,7 @@ def build_program(derivation: Derivation, language: str = "python", name: str = 
             K[n:, :n] = A
             r[n:, 0] = -b
         outputs = [prepare(e) for e in K] + [prepare(e) for e in r]
-    temporaries, reduced = sp.cse(outputs, symbols=sp.numbered_symbols("cse", real=True))
+    temporaries, reduced = _cse(outputs)
     program_name = name or _identifier(system.name)
     initial = dict(system.initial)
     common = {
@@ -552,7 +552,7 @@ def emit_js_function(system: System, name: str, exprs: Sequence[sp.Expr]) -> str
     rename = _renaming(system, "js")
     s = system.state
     prepared = [_rewrite(sp.sympify(e).xreplace(rename)) for e in exprs]
-    temporaries, reduced = sp.cse(prepared, symbols=sp.numbered_symbols("cse", real=True))
+    temporaries, reduced = _cse(prepared)
     out = [f"function {name}(t, y, params) {{"]
     for i, sym in enumerate((*s.q, *s.qd)):
         out.append(f"  const {rename[sym]} = y[{i}];")
@@ -694,3 +694,15 @@ EMITTERS: dict[str, Callable[[Program], str]] = {
 def generate(derivation: Derivation, language: str, name: str = "") -> str:
     """The source text of ``derivation``'s right-hand side in ``language``."""
     return EMITTERS[language](build_program(derivation, language, name))
+
+
+def _cse(exprs: Sequence[Any]) -> tuple[list[tuple[Any, Any]], list[Any]]:
+    """Common subexpressions of ``exprs`` (none past the size budget ``limits.MAX_CSE``)."""
+    import sympy as sp
+
+    from . import limits
+
+    if not limits.cse_allowed(exprs):
+        return [], list(exprs)
+    temporaries, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("cse", real=True))
+    return list(temporaries), list(reduced)

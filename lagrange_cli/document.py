@@ -30,6 +30,16 @@ def document(
     if steps:
         from .steps import render_steps
 
+        if limits.derivation_size(derivation) > limits.MAX_ANALYSED:
+            from .errors import InputError
+            from .mechanics import location_of
+
+            raise InputError(
+                location_of(derivation.system, None),
+                f"the system is too large for --steps (L, M and F have more than"
+                f" {limits.MAX_ANALYSED:,} tree nodes): derive it without --steps",
+            )
+
         with limits.phase("writing the steps of the derivation"):
             return render_steps(derivation, fmt, standalone=standalone, sections=sections)
     with limits.phase("printing the equations"):

@@ -26,6 +26,7 @@ from typing import Any
 
 import sympy as sp
 
+from . import limits
 from .mechanics import Derivation
 from .simplification import expand, ops, tidy, tidy_ratio
 
@@ -62,6 +63,14 @@ def hamiltonian(d: Derivation) -> Hamiltonian:
     n = s.n
     L = d.lagrangian
     momenta = tuple(momentum_symbol(q) for q in s.q)
+    if limits.derivation_size(d) > limits.MAX_ANALYSED:
+        return Hamiltonian(
+            d,
+            momenta,
+            tuple(sp.diff(L, v) for v in s.qd),
+            note=f"the system is large (L, M and F have more than {limits.MAX_ANALYSED:,} tree"
+            " nodes): the Legendre transform was not attempted",
+        )
     p_of_v = tuple(tidy(sp.diff(L, v)) for v in s.qd)
     base = Hamiltonian(d, momenta, p_of_v)
     limit = MAX_DIAGONAL if d.mass_matrix.is_diagonal() else MAX_COORDINATES

@@ -46,6 +46,12 @@ MAX_SHOWN = 100_000
 MAX_LAYOUT = 400_000
 #: Tree nodes of SymPy derivatives of non-polynomial atoms, summed over one derivation.
 MAX_SYMPY_NODES = 200_000
+#: Tree nodes of L, M and F beyond which the analyses built on them in SymPy (the Hamiltonian,
+#: the modes, the step-by-step transcript) are not attempted: their cost grows much faster.
+MAX_ANALYSED = 20_000
+#: Tree nodes of the expressions given to ``sympy.cse`` (code generation, the numerical model):
+#: past it the code is emitted without common subexpressions.
+MAX_CSE = 60_000
 #: Resident memory a command may use (bytes): past it the command stops with one line.
 MEMORY_LIMIT = 2 * 1024**3
 #: Seconds past ``--timeout`` after which a command stuck where Python cannot interrupt it
@@ -194,6 +200,31 @@ def show(nodes: int, estimated: bool = False) -> None:
         raise _fail(f"gives equations of more than {limit:,} tree nodes to print")
 
 
+def derivation_size(d: object, limit: int = MAX_ANALYSED) -> int:
+    """Tree nodes of a derivation's L, M and F (counting stops just above ``limit``)."""
+    parts = [
+        getattr(d, "lagrangian", 0),
+        *getattr(d, "mass_matrix", ()),
+        *getattr(d, "forcing", ()),
+    ]
+    total = 0
+    for part in parts:
+        total += tree_size(part, limit - total)
+        if total > limit:
+            break
+    return total
+
+
+def cse_allowed(exprs: object) -> bool:
+    """Whether ``sympy.cse`` may run on ``exprs`` (within :data:`MAX_CSE` tree nodes)."""
+    total = 0
+    for e in exprs:  # type: ignore[attr-defined]
+        total += tree_size(e, MAX_CSE - total)
+        if total > MAX_CSE:
+            return False
+    return True
+
+
 def tree_size(expr: object, limit: int = 10**7) -> int:
     """Nodes of a SymPy tree (counting stops just above ``limit``), without recursion."""
     size = 0
@@ -330,8 +361,9 @@ def memory_limit(limit: int = MEMORY_LIMIT) -> Iterator[None]:
 
     A watchdog thread reads the resident size ten times a second and interrupts the main
     thread (:class:`OutOfMemory`) past ``limit``; as a last line of defence the address space
-    is capped at what it was plus ``limit`` and a half, so an allocation in C fails with
-    ``MemoryError`` instead of exhausting the machine. Linux only; elsewhere nothing is done.
+    is capped at what it was plus 3 GiB (:data:`MEMORY_LIMIT` and a half), so that an allocation
+    fails with ``MemoryError`` instead of exhausting the machine. Linux only; elsewhere nothing
+    is done.
     """
     if threading.current_thread() is not threading.main_thread() or _resident_bytes() is None:
         yield
@@ -355,7 +387,7 @@ def memory_limit(limit: int = MEMORY_LIMIT) -> Iterator[None]:
                 return
 
     signal.signal(signal.SIGUSR2, on_signal)
-    restore = _cap_address_space(limit + limit // 2)
+    restore = _cap_address_space(MEMORY_LIMIT + MEMORY_LIMIT // 2)
     watcher = threading.Thread(target=watch, name="lagrange-memory", daemon=True)
     watcher.start()
     try:

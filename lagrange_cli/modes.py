@@ -27,6 +27,7 @@ from typing import Any
 
 import sympy as sp
 
+from . import limits
 from .errors import InputError, Location
 from .mechanics import Derivation
 from .simplification import ops, tidy, tidy_ratio
@@ -199,6 +200,12 @@ def analyse(
     """Equilibria of ``d``, and the linearization and normal modes about ``about`` (an
     equilibrium given by the user) or else about the first stable equilibrium found."""
     s = d.state
+    if limits.derivation_size(d) > limits.MAX_ANALYSED:
+        raise InputError(
+            _where(d),
+            f"the system is too large for the modes analysis (L, M and F have more than"
+            f" {limits.MAX_ANALYSED:,} tree nodes): simplify it or fix some coordinates",
+        )
     if d.multipliers:
         raise InputError(
             _where(d),

@@ -225,7 +225,10 @@ def _vectorized(
     if not exprs:
         return lambda t, Y: np.zeros((0, len(np.atleast_1d(t))))
     substituted = [sp.sympify(e).xreplace(values) for e in exprs]
-    function = sp.lambdify(args, substituted, modules="numpy", cse=True)
+    from . import limits
+
+    # common subexpressions within the size budget (sympy.cse is superlinear)
+    function = sp.lambdify(args, substituted, modules="numpy", cse=limits.cse_allowed(substituted))
 
     def evaluate(t: Any, Y: Any) -> Any:
         t = np.atleast_1d(np.asarray(t, dtype=float))

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from . import limits
 from .errors import InputError, Location
 from .numeric import Model
 
@@ -399,7 +400,7 @@ def body_axes(result: Result, count: int = 3) -> list[BodyFrames]:
         if body.name not in rotations:
             continue
         entries = [sp.sympify(e).xreplace(values) for e in rotations[body.name]]
-        function = sp.lambdify(args, entries, modules="numpy", cse=True)
+        function = sp.lambdify(args, entries, modules="numpy", cse=limits.cse_allowed(entries))
         t = result.t[samples]
         raw = function(t, *result.y[samples].T)
         flat = np.stack([np.broadcast_to(np.asarray(r, dtype=float), t.shape) for r in raw])

@@ -1,3 +1,4 @@
+# outcome: derived, the system is large
 coordinates: [x, y]
 definitions:
   h: Abs(x - y) + Abs(x + y)*sign(x)

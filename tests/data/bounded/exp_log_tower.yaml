@@ -1,3 +1,4 @@
+# outcome: derived
 coordinates: [x, y]
 definitions:
   e: exp(exp(exp(x + y)))

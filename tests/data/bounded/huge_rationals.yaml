@@ -1,3 +1,4 @@
+# outcome: refused : error: the system gives equations of more than 400,000 tree nodes to print
 coordinates: [x, y]
 definitions:
   c: 1234567890123456789012345678901234567/9876543210987654321098765432109

@@ -1,3 +1,4 @@
+# outcome: derived
 coordinates: [a, b]
 definitions:
   s0: a

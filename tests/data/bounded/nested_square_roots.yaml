@@ -1,3 +1,4 @@
+# outcome: refused : error: the system gives equations of more than 100,000 tree nodes to print
 coordinates: [x, y]
 definitions:
   r1: sqrt(x + y + 1)

@@ -1,3 +1,4 @@
+# outcome: refused :11:7: error: definition 'd7' needs more than 1,000,000 term products to expand
 coordinates: [x, y]
 definitions:
   d0: x + y + 1

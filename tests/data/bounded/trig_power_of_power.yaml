@@ -1,3 +1,4 @@
+# outcome: refused :5:6: error: definition 'w' needs more than 1,000,000 term products to expand
 coordinates: [a, b]
 definitions:
   s: (sin(a) + cos(b) + 1)**12

@@ -1,3 +1,4 @@
+# outcome: refused :5:6: error: definition 'v' needs more than 1,000,000 term products to expand
 coordinates: [a, b, c, d]
 definitions:
   u: (a + b + c + d + 1)**12

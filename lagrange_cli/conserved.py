@@ -15,6 +15,7 @@ every derivation at negligible cost.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -62,6 +63,15 @@ def _small_tidy(expr: sp.Expr) -> sp.Expr:
     return tidy(expr) if ops(expr) <= TIDY_BUDGET else expr
 
 
+def _partials(L: sp.Expr) -> Callable[[sp.Symbol], sp.Expr]:
+    """∂L/∂x, differentiating only the terms of L that contain x (many coordinates: O(n))."""
+    terms: dict[sp.Symbol, list[sp.Expr]] = {}
+    for term in sp.Add.make_args(L):
+        for symbol in term.free_symbols:
+            terms.setdefault(symbol, []).append(term)
+    return lambda x: sp.Add(*[sp.diff(t, x) for t in terms.get(x, ())])
+
+
 def conserved_quantities(d: Derivation) -> Report:
     """The cyclic momenta and, when conserved, the energy function of the derivation ``d``."""
     s = d.state
@@ -70,9 +80,10 @@ def conserved_quantities(d: Derivation) -> Report:
     found: list[Conserved] = []
     remarks: list[str] = []
     small = ops(L) <= CYCLIC_BUDGET
+    partial = _partials(L)
     for i, (q, v) in enumerate(zip(s.q, s.qd, strict=True)):
         # L is tidied: a coordinate still in a large L is taken to be really there.
-        if q in L.free_symbols and not (small and _is_zero(sp.diff(L, q))):
+        if q in L.free_symbols and not (small and _is_zero(partial(q))):
             continue
         blockers = []
         if system.forces[i] != 0:
@@ -89,7 +100,7 @@ def conserved_quantities(d: Derivation) -> Report:
         found.append(
             Conserved(
                 f"p_{q.name}",
-                _small_tidy(sp.diff(L, v)),
+                _small_tidy(partial(v)),
                 f"{q.name} is cyclic: L does not depend on {q.name} and no force acts on it",
                 "momentum",
             )
@@ -129,7 +140,8 @@ def _energy(d: Derivation) -> tuple[Conserved | None, str]:
         return Conserved(
             "h", expression, cause + "; h = T + U, the total energy", "energy", True
         ), ""
-    h = sum((v * sp.diff(L, v) for v in s.qd), sp.S.Zero) - L
+    partial = _partials(L)
+    h = sp.Add(*[v * partial(v) for v in s.qd]) - L
     if total is False:
         note = "; h ≠ T + U, because T is not a quadratic form in the velocities alone"
         if any(sp.diff(d.potential, v) != 0 for v in s.qd):

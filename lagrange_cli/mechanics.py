@@ -139,17 +139,22 @@ def make_ring(system: System) -> Ring:
 def _dt(ring: Ring, s: State, p: Poly) -> Poly:
     """Total time derivative by the chain rule (q̈ terms included)."""
     out = ring.diff(p, s.time)
+    depends = ring.depends_on(p)  # many coordinates: only those that appear
     for q, qd, qdd in zip(s.q, s.qd, s.qdd, strict=True):
-        add_into(out, ring.mul(ring.diff(p, q), ring.symbol(qd)))
-        add_into(out, ring.mul(ring.diff(p, qd), ring.symbol(qdd)))
+        if q in depends:
+            add_into(out, ring.mul(ring.diff(p, q), ring.symbol(qd)))
+        if qd in depends:
+            add_into(out, ring.mul(ring.diff(p, qd), ring.symbol(qdd)))
     return out
 
 
 def _at_rest(ring: Ring, s: State, velocity: Poly) -> Poly:
     """d/dt of ``velocity`` (a function of q, q̇, t) with every q̈ set to zero."""
     out = ring.diff(velocity, s.time)
+    depends = ring.depends_on(velocity)
     for q, qd in zip(s.q, s.qd, strict=True):
-        add_into(out, ring.mul(ring.diff(velocity, q), ring.symbol(qd)))
+        if q in depends:
+            add_into(out, ring.mul(ring.diff(velocity, q), ring.symbol(qd)))
     return out
 
 
@@ -200,7 +205,8 @@ def _add_component(
         add_into(T, energy)
         return
     w = ring.poly(weight)
-    J = [ring.diff(cp, q) for q in s.q]
+    depends = ring.depends_on(cp)
+    J: list[Poly] = [ring.diff(cp, q) if q in depends else {} for q in s.q]
     velocity = ring.diff(cp, s.time)
     for j, qd in zip(J, s.qd, strict=True):
         if j:
@@ -306,6 +312,8 @@ def _derive(system: System, solve: str, simplify: bool) -> Derivation:
     ring = make_ring(system)
 
     def show(p: Poly) -> sp.Expr:
+        if not p:
+            return sp.S.Zero
         limits.show(ring.nodes(p), estimated=True)  # the printed size, before the layout
         shown = readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
         limits.show(limits.tree_size(shown, limits.MAX_SHOWN))  # and after it

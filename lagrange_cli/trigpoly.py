@@ -305,6 +305,17 @@ class Ring:
             add_into(out, self._pythagoras(mul({(rest, mode): c}, power(square, e // 2))))
         return out
 
+    def depends_on(self, p: Mapping[Key, Coeff]) -> set[sp.Expr]:
+        """The symbols ``p`` depends on (a derivative by any other is zero)."""
+        ids: set[int] = set()
+        for mono, (_, freq) in p:
+            ids.update(i for i, _ in mono)
+            ids.update(i for i, _ in freq)
+        out: set[sp.Expr] = set()
+        for i in ids:
+            out |= self.atoms[i].free_symbols
+        return out
+
     def symbol(self, s: sp.Symbol) -> Poly:
         return {(((self.atom(s), 1),), ONE): 1}
 

@@ -105,9 +105,8 @@ def test_a_product_is_refused_before_it_is_computed() -> None:
     a = ring.poly((x + y + 1) ** 12)  # 91 terms
     b = ring.power(a, 4)
     assert len(a) == 91 and len(b) == 1225
-    with limits.metered() as meter:
-        with pytest.raises(limits.TooLarge) as error:
-            ring.mul(ring.power(b, 2), ring.power(b, 2))  # (4 753 terms)² pairs
+    with limits.metered() as meter, pytest.raises(limits.TooLarge) as error:
+        ring.mul(ring.power(b, 2), ring.power(b, 2))  # (4 753 terms)² pairs
     assert "term products" in str(error.value)
     # refused at the charge: no product beyond the squares was formed
     assert meter.work <= limits.MAX_WORK + 4753**2
@@ -242,9 +241,11 @@ def test_memory_error_is_one_line(monkeypatch: pytest.MonkeyPatch, tmp_path: Pat
 
 @pytest.mark.skipif(not Path("/proc/self/statm").exists(), reason="needs /proc (Linux)")
 def test_the_memory_watchdog_stops_the_main_thread() -> None:
-    with pytest.raises(limits.OutOfMemory, match="ran out of memory .* while holding on"):
-        with limits.memory_limit(limit=1):  # any process is above one byte
-            with limits.phase("holding on"):
-                deadline = time.monotonic() + 30
-                while time.monotonic() < deadline:
-                    time.sleep(0.01)
+    with (
+        pytest.raises(limits.OutOfMemory, match=r"ran out of memory .* while holding on"),
+        limits.memory_limit(limit=1),  # any process is above one byte
+        limits.phase("holding on"),
+    ):
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            time.sleep(0.01)

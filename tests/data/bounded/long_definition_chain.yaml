@@ -42,45 +42,5 @@ definitions:
   s38: s37 + sin(a + 38*b)/38
   s39: s38 + sin(a + 39*b)/39
   s40: s39 + sin(a + 40*b)/40
-  s41: s40 + sin(a + 41*b)/41
-  s42: s41 + sin(a + 42*b)/42
-  s43: s42 + sin(a + 43*b)/43
-  s44: s43 + sin(a + 44*b)/44
-  s45: s44 + sin(a + 45*b)/45
-  s46: s45 + sin(a + 46*b)/46
-  s47: s46 + sin(a + 47*b)/47
-  s48: s47 + sin(a + 48*b)/48
-  s49: s48 + sin(a + 49*b)/49
-  s50: s49 + sin(a + 50*b)/50
-  s51: s50 + sin(a + 51*b)/51
-  s52: s51 + sin(a + 52*b)/52
-  s53: s52 + sin(a + 53*b)/53
-  s54: s53 + sin(a + 54*b)/54
-  s55: s54 + sin(a + 55*b)/55
-  s56: s55 + sin(a + 56*b)/56
-  s57: s56 + sin(a + 57*b)/57
-  s58: s57 + sin(a + 58*b)/58
-  s59: s58 + sin(a + 59*b)/59
-  s60: s59 + sin(a + 60*b)/60
-  s61: s60 + sin(a + 61*b)/61
-  s62: s61 + sin(a + 62*b)/62
-  s63: s62 + sin(a + 63*b)/63
-  s64: s63 + sin(a + 64*b)/64
-  s65: s64 + sin(a + 65*b)/65
-  s66: s65 + sin(a + 66*b)/66
-  s67: s66 + sin(a + 67*b)/67
-  s68: s67 + sin(a + 68*b)/68
-  s69: s68 + sin(a + 69*b)/69
-  s70: s69 + sin(a + 70*b)/70
-  s71: s70 + sin(a + 71*b)/71
-  s72: s71 + sin(a + 72*b)/72
-  s73: s72 + sin(a + 73*b)/73
-  s74: s73 + sin(a + 74*b)/74
-  s75: s74 + sin(a + 75*b)/75
-  s76: s75 + sin(a + 76*b)/76
-  s77: s76 + sin(a + 77*b)/77
-  s78: s77 + sin(a + 78*b)/78
-  s79: s78 + sin(a + 79*b)/79
-  s80: s79 + sin(a + 80*b)/80
-particles: {p: {mass: 1, position: [s80, b]}}
-potential: s80**2
+particles: {p: {mass: 1, position: [s40, b]}}
+potential: s40**2

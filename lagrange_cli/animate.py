@@ -24,6 +24,12 @@ import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
+from . import limits
+
+#: A body's squared distance to its pivot is simplified (to recognize a rod) only up to this
+#: many tree nodes: ``trigsimp`` of a long Fourier series takes minutes.
+TRIGSIMP_BUDGET = 120
+
 if TYPE_CHECKING:
     import sympy as sp
 
@@ -64,7 +70,9 @@ def links(system: System) -> list[dict[str, Any]]:
         anchor = anchor_point(points[i], coords)
         other = points[pivot] if pivot >= 0 else anchor
         d = (points[i][0] - other[0], points[i][1] - other[1])
-        distance2 = sp.trigsimp(sp.expand(d[0] ** 2 + d[1] ** 2))
+        distance2 = d[0] ** 2 + d[1] ** 2
+        if limits.tree_size(distance2, TRIGSIMP_BUDGET) <= TRIGSIMP_BUDGET:  # else: no rod
+            distance2 = sp.trigsimp(sp.expand(distance2))
         deps = distance2.free_symbols & coords
         if not deps and distance2 != 0 and system.state.time not in distance2.free_symbols:
             kind = "rod"

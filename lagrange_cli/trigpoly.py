@@ -39,6 +39,8 @@ COS, SIN = 0, 1
 #: A parameter polynomial is offered to ``sympy.factor`` only up to these sizes.
 FACTOR_TERMS = 8
 FACTOR_VARIABLES = 4
+#: ... and degree: ``factor(m**100 + m**50*k**50 + k**100)`` takes minutes.
+FACTOR_DEGREE = 12
 #: The argument of an opaque atom (``sqrt(...)``, ``exp(...)``) is laid out by comparing
 #: candidate forms only up to this many terms.
 CANONICAL_TERMS = 120
@@ -602,6 +604,7 @@ class Ring:
             3 <= len(prim) <= FACTOR_TERMS
             and len(variables) <= FACTOR_VARIABLES
             and all(e > 0 for _, m in prim for _, e in m)
+            and all(sum(e for _, e in m) <= FACTOR_DEGREE for _, m in prim)
             and any(sum(e for _, e in m) >= 2 for _, m in prim)
         ):
             factored = sp.factor(flat)

@@ -44,3 +44,4 @@ definitions:
   s40: s39 + sin(a + 40*b)/40
 particles: {p: {mass: 1, position: [s40, b]}}
 potential: s40**2
+initial: {a: 0.1, b: 0.2}

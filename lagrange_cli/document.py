@@ -30,14 +30,15 @@ def document(
     if steps:
         from .steps import render_steps
 
-        if limits.derivation_size(derivation) > limits.MAX_ANALYSED:
+        if limits.too_large_to_analyse(derivation):
             from .errors import InputError
             from .mechanics import location_of
 
             raise InputError(
                 location_of(derivation.system, None),
-                f"the system is too large for --steps (L, M and F have more than"
-                f" {limits.MAX_ANALYSED:,} tree nodes): derive it without --steps",
+                "the system is too large for --steps (L, M and F have more than"
+                f" {limits.MAX_ANALYSED:,} tree nodes, or {limits.MAX_ANALYSED_WORK:,} counted"
+                " once per coordinate): derive it without --steps",
             )
 
         with limits.phase("writing the steps of the derivation"):

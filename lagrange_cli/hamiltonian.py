@@ -63,13 +63,13 @@ def hamiltonian(d: Derivation) -> Hamiltonian:
     n = s.n
     L = d.lagrangian
     momenta = tuple(momentum_symbol(q) for q in s.q)
-    if limits.derivation_size(d) > limits.MAX_ANALYSED:
+    if limits.too_large_to_analyse(d):
         return Hamiltonian(
             d,
             momenta,
             tuple(sp.diff(L, v) for v in s.qd),
-            note=f"the system is large (L, M and F have more than {limits.MAX_ANALYSED:,} tree"
-            " nodes): the Legendre transform was not attempted",
+            note="the system is large (L, M and F have too many tree nodes for their size,"
+            " see 'Limits' in docs/system-file.md): the Legendre transform was not attempted",
         )
     p_of_v = tuple(tidy(sp.diff(L, v)) for v in s.qd)
     base = Hamiltonian(d, momenta, p_of_v)

@@ -49,6 +49,8 @@ MAX_SYMPY_NODES = 200_000
 #: Tree nodes of L, M and F beyond which the analyses built on them in SymPy (the Hamiltonian,
 #: the modes, the step-by-step transcript) are not attempted: their cost grows much faster.
 MAX_ANALYSED = 20_000
+#: ... and beyond this many nodes times coordinates.
+MAX_ANALYSED_WORK = 150_000
 #: Tree nodes of the expressions given to ``sympy.cse`` (code generation, the numerical model):
 #: past it the code is emitted without common subexpressions.
 MAX_CSE = 60_000
@@ -198,6 +200,14 @@ def show(nodes: int, estimated: bool = False) -> None:
     if not room_to_show(nodes, estimated):
         limit = MAX_LAYOUT if estimated else MAX_SHOWN
         raise _fail(f"gives equations of more than {limit:,} tree nodes to print")
+
+
+def too_large_to_analyse(d: object) -> bool:
+    """Whether L, M and F exceed :data:`MAX_ANALYSED` nodes, or :data:`MAX_ANALYSED_WORK`
+    nodes times coordinates (the analyses differentiate them once per coordinate)."""
+    size = derivation_size(d)
+    n = len(getattr(getattr(d, "system", None), "coordinates", ())) or 1
+    return size > MAX_ANALYSED or n * size > MAX_ANALYSED_WORK
 
 
 def derivation_size(d: object, limit: int = MAX_ANALYSED) -> int:

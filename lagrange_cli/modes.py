@@ -200,11 +200,12 @@ def analyse(
     """Equilibria of ``d``, and the linearization and normal modes about ``about`` (an
     equilibrium given by the user) or else about the first stable equilibrium found."""
     s = d.state
-    if limits.derivation_size(d) > limits.MAX_ANALYSED:
+    if limits.too_large_to_analyse(d):
         raise InputError(
             _where(d),
-            f"the system is too large for the modes analysis (L, M and F have more than"
-            f" {limits.MAX_ANALYSED:,} tree nodes): simplify it or fix some coordinates",
+            "the system is too large for the modes analysis (L, M and F have more than"
+            f" {limits.MAX_ANALYSED:,} tree nodes, or {limits.MAX_ANALYSED_WORK:,} counted once"
+            " per coordinate): simplify it or fix some coordinates",
         )
     if d.multipliers:
         raise InputError(
@@ -818,7 +819,10 @@ def _symbolic_roots(M0: sp.Matrix, K0: sp.Matrix, lam: sp.Symbol) -> list[sp.Exp
         _, factors = sp.factor_list(polynomial, lam)
         if any(sp.degree(f, lam) > 2 for f, _ in factors):
             return None
-    roots = sp.roots(sp.Poly(polynomial, lam), multiple=True)
+    try:
+        roots = sp.roots(sp.Poly(polynomial, lam), multiple=True)
+    except Exception:  # mpmath's NoConvergence on awkward coefficients: numerically instead
+        return None
     if len(roots) != n:
         return None
     return [_tidy_root(r) for r in roots]

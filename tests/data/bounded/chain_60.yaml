@@ -1,4 +1,4 @@
-# outcome: refused :290:35: error: position of 'bob_42' needs more than 1,000,000 term products to expand
+# outcome: refused :292:35: error: position of 'bob_44' needs more than 1,000,000 term products to expand
 name: chain_60
 title: Planar 60-link pendulum
 coordinates: [theta_1, theta_2, theta_3, theta_4, theta_5, theta_6, theta_7, theta_8, theta_9, theta_10, theta_11, theta_12, theta_13, theta_14, theta_15, theta_16, theta_17, theta_18, theta_19, theta_20, theta_21, theta_22, theta_23, theta_24, theta_25, theta_26, theta_27, theta_28, theta_29, theta_30, theta_31, theta_32, theta_33, theta_34, theta_35, theta_36, theta_37, theta_38, theta_39, theta_40, theta_41, theta_42, theta_43, theta_44, theta_45, theta_46, theta_47, theta_48, theta_49, theta_50, theta_51, theta_52, theta_53, theta_54, theta_55, theta_56, theta_57, theta_58, theta_59, theta_60]

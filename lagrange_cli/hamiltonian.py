@@ -26,6 +26,7 @@ from typing import Any
 
 import sympy as sp
 
+from . import limits
 from .display import Displayable
 from .mechanics import Derivation
 from .simplification import expand, ops, tidy, tidy_ratio
@@ -63,6 +64,14 @@ def hamiltonian(d: Derivation) -> Hamiltonian:
     n = s.n
     L = d.lagrangian
     momenta = tuple(momentum_symbol(q) for q in s.q)
+    if limits.too_large_to_analyse(d):
+        return Hamiltonian(
+            d,
+            momenta,
+            tuple(sp.diff(L, v) for v in s.qd),
+            note="the system is large (L, M and F have too many tree nodes for their size,"
+            " see 'Limits' in docs/system-file.md): the Legendre transform was not attempted",
+        )
     p_of_v = tuple(tidy(sp.diff(L, v)) for v in s.qd)
     base = Hamiltonian(d, momenta, p_of_v)
     limit = MAX_DIAGONAL if d.mass_matrix.is_diagonal() else MAX_COORDINATES

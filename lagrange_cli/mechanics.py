@@ -43,8 +43,9 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from . import rigid3d
+from . import limits, rigid3d
 from .display import Displayable
+from .errors import InputError, Location
 from .model import System
 from .simplification import Budget, equation, quotient, readable
 from .symbols import State, multiplier
@@ -130,12 +131,24 @@ def kinetic_energy(system: System) -> sp.Expr:
 
 
 def _components(system: System) -> list[tuple[sp.Expr, sp.Expr]]:
-    out: list[tuple[sp.Expr, sp.Expr]] = []
+    return [(weight, c) for weight, c, _ in _labelled_components(system)]
+
+
+def _labelled_components(system: System) -> list[tuple[sp.Expr, sp.Expr, str]]:
+    """(weight, component, what it is) of every body: "position of 'bob'", "angle of 'rod'"."""
+    out: list[tuple[sp.Expr, sp.Expr, str]] = []
     for body in system.bodies:
-        out.extend((body.mass, x) for x in body.position)
+        out.extend((body.mass, x, f"position of '{body.name}'") for x in body.position)
         if body.inertia is not None and body.angle is not None:
-            out.append((body.inertia, body.angle))
+            out.append((body.inertia, body.angle, f"angle of '{body.name}'"))
     return out
+
+
+def location_of(system: System, what: str | None) -> Location:
+    """Where ``what`` ("definition 'b'", "potential") is written in the system's file."""
+    if what is not None and what in system.locations:
+        return system.locations[what]
+    return Location(system.source.name if system.source is not None else system.name)
 
 
 def make_ring(system: System) -> Ring:
@@ -143,23 +156,31 @@ def make_ring(system: System) -> Ring:
     s = system.state
     count = len(system.constraints) + len(system.velocity_constraints)
     lambdas = [multiplier(j + 1) for j in range(count)]
-    return Ring(state=[s.time, *s.q, *s.qd, *s.qdd, *lambdas], angles=s.q)
+    ring = Ring(state=[s.time, *s.q, *s.qd, *s.qdd, *lambdas], angles=s.q)
+    for name, expr in system.definitions:  # a definition that grows too large is named
+        ring.labels.setdefault(expr, f"definition '{name}'")
+    return ring
 
 
 def _dt(ring: Ring, s: State, p: Poly) -> Poly:
     """Total time derivative by the chain rule (q̈ terms included)."""
     out = ring.diff(p, s.time)
+    depends = ring.depends_on(p)  # many coordinates: only those that appear
     for q, qd, qdd in zip(s.q, s.qd, s.qdd, strict=True):
-        add_into(out, ring.mul(ring.diff(p, q), ring.symbol(qd)))
-        add_into(out, ring.mul(ring.diff(p, qd), ring.symbol(qdd)))
+        if q in depends:
+            add_into(out, ring.mul(ring.diff(p, q), ring.symbol(qd)))
+        if qd in depends:
+            add_into(out, ring.mul(ring.diff(p, qd), ring.symbol(qdd)))
     return out
 
 
 def _at_rest(ring: Ring, s: State, velocity: Poly) -> Poly:
     """d/dt of ``velocity`` (a function of q, q̇, t) with every q̈ set to zero."""
     out = ring.diff(velocity, s.time)
+    depends = ring.depends_on(velocity)
     for q, qd in zip(s.q, s.qd, strict=True):
-        add_into(out, ring.mul(ring.diff(velocity, q), ring.symbol(qd)))
+        if q in depends:
+            add_into(out, ring.mul(ring.diff(velocity, q), ring.symbol(qd)))
     return out
 
 
@@ -175,38 +196,69 @@ def _form(ring: Ring, system: System) -> tuple[list[list[Poly]], list[Poly], Pol
     n = s.n
     M: list[list[Poly]] = [[{} for _ in range(n)] for _ in range(n)]
     F: list[Poly] = [{} for _ in range(n)]
-    extra = ring.poly(system.kinetic + rigid3d.rotational_energy(system))
+    with limits.subject("kinetic energy"):
+        extra = ring.poly(system.kinetic + rigid3d.rotational_energy(system))
     T: Poly = dict(extra)
-    general = add_into_copy(extra, ring.poly(system.potential), -1)
+    with limits.subject("potential"):
+        general = add_into_copy(extra, ring.poly(system.potential), -1)
     moving = set(s.q) | set(s.qd) | {s.time}
-    for weight, c in _components(system):
-        cp = ring.poly(c)
-        if weight.free_symbols & moving:
-            rate = _dt(ring, s, cp)
-            energy = ring.mul(ring.poly(weight / 2), ring.mul(rate, rate))
-            add_into(general, energy)
-            add_into(T, energy)
+    for weight, c, what in _labelled_components(system):
+        with limits.subject(what):
+            _add_component(ring, system, weight, ring.poly(c), M, F, T, general, moving)
+    with limits.subject("the Lagrangian"):
+        _finish_form(ring, system, M, F, T, general)
+    return M, F, T
+
+
+def _add_component(
+    ring: Ring,
+    system: System,
+    weight: sp.Expr,
+    cp: Poly,
+    M: list[list[Poly]],
+    F: list[Poly],
+    T: Poly,
+    general: Poly,
+    moving: set[sp.Symbol],
+) -> None:
+    """Add one component's ½ w ċ² to M, F and T (or to the general part of L)."""
+    s = system.state
+    n = s.n
+    if weight.free_symbols & moving:
+        rate = _dt(ring, s, cp)
+        energy = ring.mul(ring.poly(weight / 2), ring.mul(rate, rate))
+        add_into(general, energy)
+        add_into(T, energy)
+        return
+    w = ring.poly(weight)
+    depends = ring.depends_on(cp)
+    J: list[Poly] = [ring.diff(cp, q) if q in depends else {} for q in s.q]
+    velocity = ring.diff(cp, s.time)
+    for j, qd in zip(J, s.qd, strict=True):
+        if j:
+            add_into(velocity, ring.mul(j, ring.symbol(qd)))
+    if explicit := ring.diff(cp, s.time):  # ½ w (J q̇ + ∂c/∂t)²: the J q̇ part comes from M
+        rest = add_into_copy(velocity, explicit, -1)
+        add_into(T, ring.mul(w, ring.mul(rest, explicit)))
+        add_into(T, ring.mul(w, ring.mul(explicit, explicit)), Fraction(1, 2))
+    wa0 = ring.mul(w, _at_rest(ring, s, velocity))
+    for i in range(n):
+        if not J[i]:
             continue
-        w = ring.poly(weight)
-        J = [ring.diff(cp, q) for q in s.q]
-        velocity = ring.diff(cp, s.time)
-        for j, qd in zip(J, s.qd, strict=True):
-            if j:
-                add_into(velocity, ring.mul(j, ring.symbol(qd)))
-        if explicit := ring.diff(cp, s.time):  # ½ w (J q̇ + ∂c/∂t)²: the J q̇ part comes from M
-            rest = add_into_copy(velocity, explicit, -1)
-            add_into(T, ring.mul(w, ring.mul(rest, explicit)))
-            add_into(T, ring.mul(w, ring.mul(explicit, explicit)), Fraction(1, 2))
-        wa0 = ring.mul(w, _at_rest(ring, s, velocity))
-        for i in range(n):
-            if not J[i]:
-                continue
-            if wa0:
-                add_into(F[i], ring.mul(J[i], wa0), -1)
-            wj = ring.mul(w, J[i])
-            for k in range(i, n):
-                if J[k]:
-                    add_into(M[i][k], ring.mul(wj, J[k]))
+        if wa0:
+            add_into(F[i], ring.mul(J[i], wa0), -1)
+        wj = ring.mul(w, J[i])
+        for k in range(i, n):
+            if J[k]:
+                add_into(M[i][k], ring.mul(wj, J[k]))
+
+
+def _finish_form(
+    ring: Ring, system: System, M: list[list[Poly]], F: list[Poly], T: Poly, general: Poly
+) -> None:
+    """T of the components, the general rule for the rest of L, dissipation and forces."""
+    s = system.state
+    n = s.n
     for i in range(n):  # T of the components: ½ q̇ᵀ M q̇ (the rest was added above)
         for k in range(i, n):
             if M[i][k]:
@@ -222,15 +274,16 @@ def _form(ring: Ring, system: System) -> tuple[list[list[Poly]], list[Poly], Pol
                     add_into(M[i][k], ring.diff(p[i], s.qd[k]))
                 add_into(F[i], ring.mul(ring.diff(p[i], s.q[k]), ring.symbol(s.qd[k])), -1)
     if system.dissipation != 0:
-        R = ring.poly(system.dissipation)
-        for i in range(n):
-            add_into(F[i], ring.diff(R, s.qd[i]), -1)
+        with limits.subject("dissipation"):
+            R = ring.poly(system.dissipation)
+            for i in range(n):
+                add_into(F[i], ring.diff(R, s.qd[i]), -1)
     for i in range(n):
-        add_into(F[i], ring.poly(system.forces[i]))
+        with limits.subject(f"force on '{s.q[i].name}'"):
+            add_into(F[i], ring.poly(system.forces[i]))
     for i in range(n):
         for k in range(i):
             M[i][k] = M[k][i]
-    return M, F, T
 
 
 def equations_of_motion(system: System) -> tuple[sp.Matrix, sp.Matrix]:
@@ -265,6 +318,18 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     """
     if solve not in ("always", "auto", "never"):
         raise ValueError(f"solve must be 'always', 'auto' or 'never', not {solve!r}")
+    with limits.metered():
+        try:
+            return _derive(system, solve, simplify)
+        except limits.TooLarge as error:
+            raise InputError(
+                location_of(system, error.subject),
+                f"{error.message}: too large to derive (simplify it or introduce a coordinate;"
+                " see 'Limits' in docs/system-file.md)",
+            ) from None
+
+
+def _derive(system: System, solve: str, simplify: bool) -> Derivation:
     timer = _Timer()
     s = system.state
     n = s.n
@@ -273,36 +338,44 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
     ring = make_ring(system)
 
     def show(p: Poly) -> sp.Expr:
-        return readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
+        if not p:
+            return sp.S.Zero
+        limits.show(ring.nodes(p), estimated=True)  # the printed size, before the layout
+        shown = readable(ring, p, budget) if simplify else ring.expr(p, readable=False)
+        limits.show(limits.tree_size(shown, limits.MAX_SHOWN))  # and after it
+        return shown
 
-    with timer("form"):
+    with timer("form"), limits.phase("expanding the Lagrangian"):
         M, F, Tp = _form(ring, system)
-        Up = ring.poly(system.potential)
+        with limits.subject("potential"):
+            Up = ring.poly(system.potential)
         Lp = add_into_copy(Tp, Up, -1)
         count = len(system.constraints) + len(system.velocity_constraints)
         lambdas = tuple(multiplier(j + 1) for j in range(count))
         A: list[list[Poly]] = []
         b: list[Poly] = []
-        for f in system.constraints:
-            fp = ring.poly(f)
-            row = [ring.diff(fp, q) for q in s.q]
-            rate = ring.diff(fp, s.time)
-            for a, qd in zip(row, s.qd, strict=True):
-                add_into(rate, ring.mul(a, ring.symbol(qd)))
-            A.append(row)
-            b.append(_at_rest(ring, s, rate))
+        for number, f in enumerate(system.constraints, start=1):
+            with limits.subject(f"constraint {number}"):
+                fp = ring.poly(f)
+                row = [ring.diff(fp, q) for q in s.q]
+                rate = ring.diff(fp, s.time)
+                for a, qd in zip(row, s.qd, strict=True):
+                    add_into(rate, ring.mul(a, ring.symbol(qd)))
+                A.append(row)
+                b.append(_at_rest(ring, s, rate))
         for number, g in enumerate(system.velocity_constraints, 1):
-            gp = ring.poly(g)
-            row = [ring.diff(gp, qd) for qd in s.qd]
-            A.append(row)
-            b.append(_at_rest(ring, s, gp))  # dg/dt at q̈ = 0 (ȧ·q̇ + ḃ)
-            if _integrable(ring, s, row, ring.poly(g.xreplace({v: 0 for v in s.qd}))):
-                notes.append(
-                    f"velocity constraint {number} is integrable (a holonomic constraint in"
-                    " disguise): it could be written as a constraint on the coordinates"
-                )
+            with limits.subject(f"velocity constraint {number}"):
+                gp = ring.poly(g)
+                row = [ring.diff(gp, qd) for qd in s.qd]
+                A.append(row)
+                b.append(_at_rest(ring, s, gp))  # dg/dt at q̈ = 0 (ȧ·q̇ + ḃ)
+                if _integrable(ring, s, row, ring.poly(g.xreplace({v: 0 for v in s.qd}))):
+                    notes.append(
+                        f"velocity constraint {number} is integrable (a holonomic constraint in"
+                        " disguise): it could be written as a constraint on the coordinates"
+                    )
 
-    with timer("tidy"):
+    with timer("tidy"), limits.phase("laying out the mass matrix and forcing"):
         M_expr = sp.ImmutableMatrix(n, n, [show(M[i][k]) for i in range(n) for k in range(n)])
         F_expr = sp.ImmutableMatrix(n, 1, [show(F[i]) for i in range(n)])
         A_expr = sp.ImmutableMatrix(len(A), n, [show(a) for row in A for a in row])
@@ -312,7 +385,7 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
             show(ring.poly(g)) if simplify else g for g in system.velocity_constraints
         )
 
-    with timer("equations"):
+    with timer("equations"), limits.phase("forming the Euler–Lagrange equations"):
         equations = []
         for i in range(n):
             r: Poly = {}
@@ -324,16 +397,30 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
                 if A[j][i]:
                     add_into(r, ring.mul(A[j][i], ring.symbol(lam)), -1)
             order = [s.qdd[i], *[a for a in s.qdd if a != s.qdd[i]]]
-            equations.append(equation(ring, r, order, s.q, budget) if simplify else show(r))
+            if simplify:
+                limits.show(ring.nodes(r), estimated=True)
+                equations.append(equation(ring, r, order, s.q, budget))
+                limits.show(limits.tree_size(equations[-1], limits.MAX_SHOWN))
+            else:
+                equations.append(show(r))
 
     accelerations: dict[sp.Symbol, sp.Expr] | None = None
     status = "solved"
     if solve == "never":
         status = "not requested"
     else:
-        with timer("solve"):
-            sparse = min(len(system.velocity_constraints), AUTO_VELOCITY_ROWS)
-            solved = _cramer(ring, M, F, A, b, auto=solve == "auto", sparse_rows=sparse)
+        with timer("solve"), limits.phase("solving for the accelerations"):
+            growth = f"needs more than {limits.MAX_SOLVE_WORK:,} term products to expand"
+            with limits.spending(limits.MAX_SOLVE_WORK, growth):
+                sparse = min(len(system.velocity_constraints), AUTO_VELOCITY_ROWS)
+                solved = _cramer(ring, M, F, A, b, auto=solve == "auto", sparse_rows=sparse)
+        if isinstance(solved, tuple):
+            shown = sum(ring.nodes(p) for p in (*solved[0], *solved[1]))
+            if not limits.room_to_show(shown, estimated=True):
+                solved = (
+                    f"explicit accelerations were not formed: they would print more than"
+                    f" {limits.MAX_LAYOUT:,} tree nodes; showing the mass-matrix form M q̈ = F"
+                )
         if solved is None:
             status = "singular"
             notes.append(_singular_note(M_expr, A_expr, s.q))
@@ -342,14 +429,21 @@ def derive(system: System, *, solve: str = "auto", simplify: bool = True) -> Der
             notes.append(solved)
         else:
             numerators, denominators = solved
-            with timer("simplify"):
+            with timer("simplify"), limits.phase("simplifying the accelerations"):
                 values = [
                     quotient(ring, num, den, budget)
                     if simplify
                     else ring.expr(num, readable=False) / ring.expr(den, readable=False)
                     for num, den in zip(numerators, denominators, strict=True)
                 ]
-            accelerations = dict(zip(s.q, values, strict=True))
+            if limits.room_to_show(sum(limits.tree_size(v, limits.MAX_SHOWN) for v in values)):
+                accelerations = dict(zip(s.q, values, strict=True))
+            else:
+                status = "skipped"
+                notes.append(
+                    f"explicit accelerations are not shown: they would print more than"
+                    f" {limits.MAX_SHOWN:,} tree nodes; showing the mass-matrix form M q̈ = F"
+                )
     notes.extend(budget.notes())
     return Derivation(
         system=system,
@@ -494,6 +588,11 @@ def _cramer(
         return (
             f"explicit accelerations were not formed: their expansion exceeds {error.terms}"
             f" terms (budget {EXPANSION_BUDGET}); showing the mass-matrix form M q̈ = F"
+        )
+    except limits.TooLarge as error:
+        return (
+            f"explicit accelerations were not formed: the expansion {error.growth};"
+            " showing the mass-matrix form M q̈ = F"
         )
     return numerators, [det] * n
 

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from . import limits
 from .errors import InputError, Location
 
 if TYPE_CHECKING:
@@ -482,7 +483,7 @@ def body_axes(result: Result, count: int = 3) -> list[BodyFrames]:
         if body.name not in rotations:
             continue
         entries = [sp.sympify(e).xreplace(values) for e in rotations[body.name]]
-        function = sp.lambdify(args, entries, modules="numpy", cse=True)
+        function = sp.lambdify(args, entries, modules="numpy", cse=limits.cse_allowed(entries))
         t = result.t[samples]
         raw = function(t, *result.y[samples].T)
         flat = np.stack([np.broadcast_to(np.asarray(r, dtype=float), t.shape) for r in raw])

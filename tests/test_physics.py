@@ -68,6 +68,12 @@ QUICK = {
     "spherical_pendulum",
     "spring_chain",
     "two_particles",
+    # the paths no other example exercises: explicit time in ``kinetic``, a velocity- and
+    # time-dependent potential, forces of velocity and time, a moving constraint with friction
+    "shaken_frame_oscillator",
+    "charge_in_changing_field",
+    "drag_in_gusting_wind",
+    "bead_on_rotating_wire",
 }
 EXAMPLES = [n if n in QUICK else pytest.param(n, marks=pytest.mark.slow) for n in NAMES]
 
@@ -289,6 +295,47 @@ def _(s: Names) -> dict[str, sp.Expr]:
     # 2 λ/m = (g y − v²)/(x² + y²)
     rate = (s.g * s.y - s.x_dot**2 - s.y_dot**2) / (s.x**2 + s.y**2)
     return {"x": s.x * rate, "y": -s.g + s.y * rate}
+
+
+@hand("shaken_frame_oscillator")
+def _(s: Names) -> dict[str, sp.Expr]:
+    # the lab position is X = x + a cos(w t) and m X'' = −k x
+    return {"x": s.a * s.w**2 * sp.cos(s.w * s.t) - s.k * s.x / s.m}
+
+
+@hand("charge_in_changing_field")
+def _(s: Names) -> dict[str, sp.Expr]:
+    # Lorentz force q (E + v × B), B = B(t) ẑ, E = −∂A/∂t = B'/2 (y, −x), by hand
+    B = s.B0 + s.B1 * sp.sin(s.w * s.t)
+    rate = s.B1 * s.w * sp.cos(s.w * s.t)
+    return {
+        "x": s.q * (B * s.y_dot + rate * s.y / 2) / s.m,
+        "y": -s.q * (B * s.x_dot + rate * s.x / 2) / s.m,
+    }
+
+
+@hand("drag_in_gusting_wind")
+def _(s: Names) -> dict[str, sp.Expr]:
+    return {
+        "x": -s.c * (s.x_dot - s.u * sp.cos(s.w * s.t)) / s.m,
+        "y": -s.g - s.c * s.y_dot / s.m,
+    }
+
+
+@hand("bead_on_rotating_wire")
+def _(s: Names) -> dict[str, sp.Expr]:
+    # wire direction e = (cos θ, sin θ), normal A = (sin θ, −cos θ), θ = ω t, f = A·(x, y).
+    # m q'' = −c (e·q') e + λ A and A·q'' = −(2 ω e·q' − ω² f) give, exactly (also off the
+    # wire), λ = −m (2 ω e·q' − ω² f) and q'' = −(c/m)(e·q') e + (λ/m) A; on the wire
+    # r'' = ω² r − c r'/m.
+    th = s.omega * s.t
+    slide = s.x_dot * sp.cos(th) + s.y_dot * sp.sin(th)
+    f = s.x * sp.sin(th) - s.y * sp.cos(th)
+    normal = -(2 * s.omega * slide - s.omega**2 * f)
+    return {
+        "x": -s.c * slide * sp.cos(th) / s.m + normal * sp.sin(th),
+        "y": -s.c * slide * sp.sin(th) / s.m - normal * sp.cos(th),
+    }
 
 
 @pytest.mark.parametrize("name", sorted(HAND))
@@ -648,6 +695,57 @@ def _() -> tuple[Mech, me.LagrangesMethod]:
     return k, k.method([mass], kk * x**2 / 2, forces=[(mass.point, force)])
 
 
+@oracle("shaken_frame_oscillator")
+def _() -> tuple[Mech, me.LagrangesMethod]:
+    # a particle at x + a cos(w t) in the lab, on a spring of length x to the shaken anchor
+    k = Mech(["x"])
+    m, kk, a, w = params("m k a w")
+    (x,) = k.q
+    mass = k.particle("mass", m, (x + a * sp.cos(w * k.t)) * k.N.x)
+    return k, k.method([mass], kk * x**2 / 2)
+
+
+@oracle("charge_in_changing_field")
+def _() -> tuple[Mech, me.LagrangesMethod]:
+    # no generalized potential here: the Lorentz force q (E + v × B) as an applied force
+    k = Mech(["x", "y"])
+    m, B0, B1, w = params("m B0 B1 w")
+    q = sp.Symbol("q", real=True)
+    x, y = k.q
+    B = B0 + B1 * sp.sin(w * k.t)
+    A = B / 2 * (-y * k.N.x + x * k.N.y)
+    charge = k.particle("charge", m, x * k.N.x + y * k.N.y)
+    E = -A.diff(k.t, k.N).subs({x.diff(k.t): 0, y.diff(k.t): 0})  # ∂A/∂t at a fixed point
+    lorentz = q * (E + charge.point.vel(k.N).cross(B * k.N.z))
+    return k, k.method([charge], forces=[(charge.point, lorentz)])
+
+
+@oracle("drag_in_gusting_wind")
+def _() -> tuple[Mech, me.LagrangesMethod]:
+    k = Mech(["x", "y"])
+    m, g, c, u, w = params("m g c u w")
+    x, y = k.q
+    p = k.particle("projectile", m, x * k.N.x + y * k.N.y)
+    wind = u * sp.cos(w * k.t) * k.N.x
+    drag = -c * (p.point.vel(k.N) - wind)
+    return k, k.method([p], m * g * y, forces=[(p.point, drag)])
+
+
+@oracle("bead_on_rotating_wire")
+def _() -> tuple[Mech, me.LagrangesMethod]:
+    k = Mech(["x", "y"])
+    m, omega, c = params("m omega c")
+    x, y = k.q
+    wire = k.N.orientnew("W", "Axis", [omega * k.t, k.N.z])  # W.x along the wire
+    bead = k.particle("bead", m, x * k.N.x + y * k.N.y)
+    slide = bead.point.vel(k.N).dot(wire.x)
+    return k, k.method(
+        [bead],
+        forces=[(bead.point, -c * slide * wire.x)],
+        constraints=[x * sp.sin(omega * k.t) - y * sp.cos(omega * k.t)],
+    )
+
+
 def _incline(k: Mech, alpha: sp.Expr) -> me.ReferenceFrame:
     return k.N.orientnew("I", "Axis", [-alpha, k.N.z])  # I.x points down the slope
 
@@ -991,6 +1089,15 @@ def _acceleration_function(d: Derivation, args: list[sp.Symbol]) -> Callable[...
     if d.accelerations is not None:
         exprs = [_numeric(system, d.accelerations[q]) for q in d.state.q]
         return sp.lambdify(args, exprs, "math")
+    kkt = _kkt_function(d, args)
+    return lambda *values: kkt(*values)[0]
+
+
+def _kkt_function(
+    d: Derivation, args: list[sp.Symbol]
+) -> Callable[..., tuple[list[float], list[float]]]:
+    """(q̈, λ)(t, q, q̇) from M q̈ = F + Aᵀλ, A q̈ + b = 0, solved numerically."""
+    system = d.system
     np = pytest.importorskip("numpy")
     n, m = d.state.n, len(d.multipliers)
     K = sp.zeros(n + m, n + m)
@@ -1003,12 +1110,13 @@ def _acceleration_function(d: Derivation, args: list[sp.Symbol]) -> Callable[...
     K_of = sp.lambdify(args, _numeric(system, K), "numpy")
     rhs_of = sp.lambdify(args, _numeric(system, rhs), "numpy")
 
-    def qdd(*values: float) -> list[float]:
+    def solve(*values: float) -> tuple[list[float], list[float]]:
         K_value = np.array(K_of(*values), dtype=float)
         rhs_value = np.array(rhs_of(*values), dtype=float).reshape(-1)
-        return list(np.linalg.solve(K_value, rhs_value)[:n])
+        solution = np.linalg.solve(K_value, rhs_value)
+        return list(solution[:n]), list(solution[n:])
 
-    return qdd
+    return solve
 
 
 def _numeric(system: System, expr: sp.Expr) -> sp.Expr:
@@ -1021,11 +1129,12 @@ def _numeric(system: System, expr: sp.Expr) -> sp.Expr:
 def test_energy_balance_along_a_trajectory(name: str) -> None:
     # h = Σ q' ∂L/∂q' − L obeys dh/dt = −∂L/∂t + Σ (Q − ∂R/∂q') q' (Goldstein §2.7): integrate our
     # accelerations with the work term alongside and check h(t1) − h(t0) − W = 0. For a
-    # conservative system W = 0 and this is conservation of T + U.
+    # conservative system W = 0 and this is conservation of T + U. A constraint that moves
+    # with time does work too: its force Aᵀλ adds λᵀ A q' to the power.
     solve_ivp = pytest.importorskip("scipy.integrate").solve_ivp
     d = derived(name)
     system, st = d.system, d.state
-    assert all(sp.diff(f, st.time) == 0 for f in system.constraints), "moving constraints"
+    moving = any(sp.diff(f, st.time) != 0 for f in system.constraints)
     L = d.lagrangian
     h = sum((qd * sp.diff(L, qd) for qd in st.qd), sp.S.Zero) - L
     power = -sp.diff(L, st.time) + sum(
@@ -1041,10 +1150,21 @@ def test_energy_balance_along_a_trajectory(name: str) -> None:
     size_of = sp.lambdify(args, _numeric(system, sp.Abs(d.kinetic) + sp.Abs(d.potential)), "math")
     qdd_of = _acceleration_function(d, args)
     n = st.n
+    kkt_of = _kkt_function(d, args) if moving else None
+    A_of = (
+        sp.lambdify(args, _numeric(system, d.constraint_jacobian).tolist(), "math")
+        if moving
+        else None
+    )
 
     def f(t: float, y: list[float]) -> list[float]:
         state = y[: 2 * n]
-        return [*y[n : 2 * n], *qdd_of(t, *state), power_of(t, *state)]
+        power = power_of(t, *state)
+        if kkt_of is not None and A_of is not None:
+            _, lam = kkt_of(t, *state)
+            A = A_of(t, *state)
+            power += sum(lam[j] * A[j][i] * state[n + i] for j in range(len(lam)) for i in range(n))
+        return [*y[n : 2 * n], *qdd_of(t, *state), power]
 
     start = dict(system.initial)
     y0 = [start[q.name] for q in st.q] + [start[v.name] for v in st.qd] + [0.0]

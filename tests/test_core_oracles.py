@@ -1,0 +1,433 @@
+"""The fast physics subset: small systems compared exactly with hand-derived references.
+
+Mutation testing (docs/testing.md) runs this module against every mutant of the derivation core,
+so it must be quick (a few seconds) and sharp: each test derives a handful of one- and
+two-coordinate systems and compares *values* — the mass matrix, the forcing, the constraint rows,
+T, U, L, the accelerations, the multipliers, the momenta, H, Hamilton's equations, the conserved
+quantities — with references written out by hand below. Nothing here depends on how the code
+lays an expression out, only on what it is equal to, so the tests stay valid when the layout or
+the algorithms change.
+
+Every reference is derived on paper in the comment above it (Goldstein's equations, the Lorentz
+force, Cramer's rule on 2×2 systems); none comes from the code under test.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+import sympy as sp
+from physics_refs import exactly_zero
+
+from lagrange_cli.mechanics import (
+    Derivation,
+    derive,
+    equations_of_motion,
+    kinetic_energy,
+)
+from lagrange_cli.model import System, parse_system
+
+pytestmark = pytest.mark.core
+
+# -- the systems ------------------------------------------------------------------------------
+
+#: Explicit time in ``kinetic``: the lab velocity of the mass is x' − a w sin(w t).
+SHAKEN = """
+coordinates: [x]
+parameters: [m, a, w, k]
+kinetic: m*(x_dot - a*w*sin(w*t))**2/2
+potential: k*x**2/2
+"""
+
+#: A generalized potential of velocities and time: U = −q v·A, A = B(t)/2 (−y, x, 0).
+CHARGE = """
+coordinates: [x, y]
+parameters:
+  m: 1
+  q: {value: -1.5, positive: false}
+  B0: 2
+  B1: 0.5
+  w: 3
+definitions:
+  B: B0 + B1*sin(w*t)
+particles:
+  charge: {mass: m, position: [x, y]}
+potential: -q*B*(x*y_dot - y*x_dot)/2
+"""
+
+#: A pendulum whose pivot is shaken horizontally (a position with explicit time), with a torque
+#: that depends on the velocity and on time, and viscous damping at the pivot.
+DRIVEN_PENDULUM = """
+coordinates: [theta]
+parameters: [m, l, g, a, w, b, tau]
+definitions:
+  x: a*cos(w*t) + l*sin(theta)
+  y: -l*cos(theta)
+particles:
+  bob: {mass: m, position: [x, y]}
+potential: m*g*y
+dissipation: b*theta_dot**2/2
+forces: {theta: tau*cos(w*t)*theta_dot}
+"""
+
+#: A bead on a wire turning at omega (a moving constraint), with friction along the wire.
+WIRE = """
+coordinates: [x, y]
+parameters: [m, omega, c]
+definitions:
+  slide: x_dot*cos(omega*t) + y_dot*sin(omega*t)
+particles:
+  bead: {mass: m, position: [x, y]}
+dissipation: c*slide**2/2
+constraints:
+  - x*sin(omega*t) - y*cos(omega*t)
+"""
+
+#: Two masses coupled by springs (a full 2×2 problem, no trigonometry), one pulled by a force.
+COUPLED = """
+coordinates: [x1, x2]
+parameters: [m1, m2, k1, k2, F]
+particles:
+  a: {mass: m1, position: [x1]}
+  b: {mass: m2, position: [x2]}
+potential: k1*x1**2/2 + k2*(x2 - x1)**2/2
+forces: {x2: F}
+"""
+
+#: A point mass at the end of a massless rod on a cart (inertia coupling with cos θ).
+CART_PENDULUM = """
+coordinates: [s, theta]
+parameters: [M, m, l, g]
+particles:
+  cart: {mass: M, position: [s, 0]}
+  bob: {mass: m, position: ['s + l*sin(theta)', '-l*cos(theta)']}
+potential: -m*g*l*cos(theta)
+"""
+
+#: A planar body (a rod turning about its centre) carrying a ring that slides along it, the
+#: ring's mass lumped into the rod's moment of inertia I(r) = I0 + mu*r**2. The file format wants
+#: constant inertias, so the test puts I(r) into the parsed system (the library accepts it).
+VARIABLE_INERTIA = """
+coordinates: [r, theta]
+parameters: [M, I0, mu, k]
+rigid_bodies:
+  rod: {mass: M, position: [0, 0], inertia: I0, angle: theta}
+kinetic: mu*r_dot**2/2
+potential: k*r**2/2
+"""
+
+#: A free particle in a plane, in polar coordinates (a cyclic angle: p_phi conserved).
+POLAR = """
+coordinates: [r, phi]
+parameters: [m, k]
+particles:
+  p: {mass: m, position: ['r*cos(phi)', 'r*sin(phi)']}
+potential: k*r**2/2
+"""
+
+#: A cart with no inertia in one coordinate: the mass matrix is singular.
+SINGULAR = """
+coordinates: [x, y]
+parameters: [m, k]
+particles:
+  p: {mass: m, position: [x]}
+potential: k*(x - y)**2/2
+"""
+
+#: A particle on a slope x = y cot α written with a fixed constraint (a Lagrange multiplier).
+SLOPE = """
+coordinates: [x, y]
+parameters: [m, g, alpha]
+particles:
+  p: {mass: m, position: [x, y]}
+potential: m*g*y
+constraints:
+  - x*sin(alpha) - y*cos(alpha)
+"""
+
+_CACHE: dict[tuple[str, str, bool], Derivation] = {}
+
+
+def system(text: str) -> System:
+    out = parse_system(text, "<core>")
+    if text == VARIABLE_INERTIA:
+        (rod,) = out.rigid_bodies
+        mu, r = (next(p.symbol for p in out.parameters if p.name == "mu"), out.state.q[0])
+        varying = dataclasses.replace(rod, inertia=rod.inertia + mu * r**2)
+        out = dataclasses.replace(out, rigid_bodies=(varying,))
+    return out
+
+
+def derived(text: str, solve: str = "auto", simplify: bool = True) -> Derivation:
+    """The derivation of ``text`` (once per test process: the mutant runs in a fresh one)."""
+    key = (text, solve, simplify)
+    if key not in _CACHE:
+        _CACHE[key] = derive(system(text), solve=solve, simplify=simplify)
+    return _CACHE[key]
+
+
+class N:
+    """Symbols by name, as the derivation has them (assumptions included)."""
+
+    def __init__(self, d: Derivation):
+        st = d.state
+        self.table = {st.time.name: st.time}
+        for sym in (*st.q, *st.qd, *st.qdd, *d.multipliers):
+            self.table[sym.name] = sym
+        for p in d.system.parameters:
+            self.table[p.name] = p.symbol
+
+    def __getattr__(self, name: str) -> sp.Symbol:
+        return self.__dict__["table"][name]
+
+
+def same(ours: sp.Expr, ref: sp.Expr) -> bool:
+    return exactly_zero(sp.sympify(ours) - ref)
+
+
+def assert_matrix(ours: sp.MatrixBase, ref: list[list[sp.Expr]], what: str) -> None:
+    ref_m = sp.Matrix(ref)
+    assert ours.shape == ref_m.shape, f"{what}: shape {ours.shape}, expected {ref_m.shape}"
+    for i in range(ref_m.rows):
+        for k in range(ref_m.cols):
+            assert same(ours[i, k], ref_m[i, k]), (
+                f"{what}[{i},{k}] = {ours[i, k]}, not {ref_m[i, k]}"
+            )
+
+
+def assert_accelerations(d: Derivation, ref: dict[str, sp.Expr]) -> None:
+    assert d.accelerations is not None, d.solve_status
+    ours = {q.name: e for q, e in d.accelerations.items()}
+    assert set(ours) == set(ref)
+    for q, e in ref.items():
+        assert same(ours[q], e), f"{q}'' = {ours[q]}, expected {e}"
+
+
+def assert_equations(d: Derivation, residuals: list[sp.Expr]) -> None:
+    """Each printed equation is a positive multiple of the hand-derived residual M q'' − F − Aᵀλ:
+    the ratio is positive and the same at two points that differ only in q'' and λ."""
+    free = [*d.state.qdd, *d.multipliers]
+    assert len(d.equations) == len(residuals)
+    for eq, r in zip(d.equations, residuals, strict=True):
+        others = sorted((eq.free_symbols | r.free_symbols) - set(free), key=sp.default_sort_key)
+        base = {s: sp.Float(0.37 + 0.11 * i, 30) for i, s in enumerate(others)}
+        ratios = []
+        for shift in (0.0, 1.7):
+            point = {**base, **{s: sp.Float(0.5 + 0.3 * i - shift, 30) for i, s in enumerate(free)}}
+            ratios.append(float(eq.xreplace(point).evalf(30) / r.xreplace(point).evalf(30)))
+        assert ratios[0] > 0, f"{eq} has the opposite sign of {r}"
+        assert abs(ratios[0] - ratios[1]) <= 1e-12 * ratios[0], f"{eq} is not a multiple of {r}"
+
+
+# -- mechanics: M, F, T, L, accelerations ---------------------------------------------------------
+
+
+def test_explicit_time_in_kinetic_drives_with_the_right_sign() -> None:
+    # L = m (x' − a w sin wt)²/2 − k x²/2, p = m (x' − a w sin wt), dp/dt = m x'' − m a w² cos wt
+    d = derived(SHAKEN)
+    s = N(d)
+    drive = s.a * s.w**2 * sp.cos(s.w * s.t)
+    assert_accelerations(d, {"x": drive - s.k * s.x / s.m})
+    assert_matrix(d.mass_matrix, [[s.m]], "M")
+    assert_matrix(d.forcing, [[s.m * drive - s.k * s.x]], "F")
+    T = s.m * (s.x_dot - s.a * s.w * sp.sin(s.w * s.t)) ** 2 / 2
+    assert same(d.kinetic, T)
+    assert same(d.potential, s.k * s.x**2 / 2)
+    assert same(d.lagrangian, T - s.k * s.x**2 / 2)
+    assert_equations(d, [s.m * s.x_ddot - s.m * drive + s.k * s.x])
+
+
+def test_velocity_and_time_dependent_potential_gives_the_lorentz_force() -> None:
+    # U = −q B(t)/2 (x y' − y x'); m x'' = q (B y' + B' y/2), m y'' = −q (B x' + B' x/2)
+    d = derived(CHARGE)
+    s = N(d)
+    B = s.B0 + s.B1 * sp.sin(s.w * s.t)
+    Bt = s.B1 * s.w * sp.cos(s.w * s.t)
+    Fx = s.q * (B * s.y_dot + Bt * s.y / 2)
+    Fy = -s.q * (B * s.x_dot + Bt * s.x / 2)
+    assert_accelerations(d, {"x": Fx / s.m, "y": Fy / s.m})
+    assert_matrix(d.mass_matrix, [[s.m, 0], [0, s.m]], "M")
+    assert_matrix(d.forcing, [[Fx], [Fy]], "F")
+    U = -s.q * B * (s.x * s.y_dot - s.y * s.x_dot) / 2
+    assert same(d.potential, U)
+    assert same(d.kinetic, s.m * (s.x_dot**2 + s.y_dot**2) / 2)
+    assert same(d.lagrangian, s.m * (s.x_dot**2 + s.y_dot**2) / 2 - U)
+    assert_equations(d, [s.m * s.x_ddot - Fx, s.m * s.y_ddot - Fy])
+
+
+def test_shaken_pivot_with_damping_and_a_velocity_and_time_dependent_torque() -> None:
+    # bob at (a cos wt + l sin θ, −l cos θ): T = m/2 (l²θ'² − 2 a w l θ' sin wt cos θ
+    # + a² w² sin² wt); m l² θ'' = m a w² l cos wt cos θ − m g l sin θ − b θ' + τ cos(wt) θ'
+    d = derived(DRIVEN_PENDULUM)
+    s = N(d)
+    th, wt = s.theta, s.w * s.t
+    F = (
+        s.m * s.a * s.w**2 * s.l * sp.cos(wt) * sp.cos(th)
+        - s.m * s.g * s.l * sp.sin(th)
+        - s.b * s.theta_dot
+        + s.tau * sp.cos(wt) * s.theta_dot
+    )
+    assert_accelerations(d, {"theta": F / (s.m * s.l**2)})
+    assert_matrix(d.mass_matrix, [[s.m * s.l**2]], "M")
+    assert_matrix(d.forcing, [[F]], "F")
+    T = (
+        s.m
+        / 2
+        * (
+            s.l**2 * s.theta_dot**2
+            - 2 * s.a * s.w * s.l * s.theta_dot * sp.sin(wt) * sp.cos(th)
+            + s.a**2 * s.w**2 * sp.sin(wt) ** 2
+        )
+    )
+    assert same(d.kinetic, T)
+    assert same(d.lagrangian, T + s.m * s.g * s.l * sp.cos(th))
+    assert_equations(d, [s.m * s.l**2 * s.theta_ddot - F])
+
+
+def test_kinetic_energy_of_a_moving_position() -> None:
+    d = derived(DRIVEN_PENDULUM)
+    s = N(d)
+    wt = s.w * s.t
+    v2 = (-s.a * s.w * sp.sin(wt) + s.l * sp.cos(s.theta) * s.theta_dot) ** 2 + (
+        s.l * sp.sin(s.theta) * s.theta_dot
+    ) ** 2
+    assert same(kinetic_energy(d.system), s.m * v2 / 2)
+
+
+def test_moving_constraint_with_friction() -> None:
+    # f = x sin θ − y cos θ (θ = ωt): A = (sin θ, −cos θ), b = f'' at q'' = 0 = 2 ω r' − ω² f
+    # with r' = x' cos θ + y' sin θ; λ = −m b, q'' = −(c/m) r' (cos θ, sin θ) − b (sin θ, −cos θ)
+    d = derived(WIRE)
+    s = N(d)
+    th = s.omega * s.t
+    slide = s.x_dot * sp.cos(th) + s.y_dot * sp.sin(th)
+    f = s.x * sp.sin(th) - s.y * sp.cos(th)
+    b = 2 * s.omega * slide - s.omega**2 * f
+    assert_matrix(d.constraint_jacobian, [[sp.sin(th), -sp.cos(th)]], "A")
+    assert_matrix(d.constraint_bias, [[b]], "b")
+    assert_matrix(d.mass_matrix, [[s.m, 0], [0, s.m]], "M")
+    Fx, Fy = -s.c * slide * sp.cos(th), -s.c * slide * sp.sin(th)
+    assert_matrix(d.forcing, [[Fx], [Fy]], "F")
+    assert_accelerations(d, {"x": Fx / s.m - b * sp.sin(th), "y": Fy / s.m + b * sp.cos(th)})
+    lam = s.lambda_1
+    assert d.multipliers == (lam,)
+    residuals = [
+        s.m * s.x_ddot - Fx - lam * sp.sin(th),
+        s.m * s.y_ddot - Fy + lam * sp.cos(th),
+    ]
+    for ours, ref in zip(d.residuals, residuals, strict=True):
+        assert same(ours, ref)
+    assert_equations(d, residuals)
+
+
+def test_coupled_springs_solved_by_cramers_rule() -> None:
+    # M = diag(m1, m2), F = (−k1 x1 + k2 (x2 − x1), −k2 (x2 − x1) + F)
+    d = derived(COUPLED)
+    s = N(d)
+    F1 = -s.k1 * s.x1 + s.k2 * (s.x2 - s.x1)
+    F2 = -s.k2 * (s.x2 - s.x1) + s.F
+    assert_matrix(d.mass_matrix, [[s.m1, 0], [0, s.m2]], "M")
+    assert_matrix(d.forcing, [[F1], [F2]], "F")
+    assert_accelerations(d, {"x1": F1 / s.m1, "x2": F2 / s.m2})
+    assert_equations(d, [s.m1 * s.x1_ddot - F1, s.m2 * s.x2_ddot - F2])
+
+
+def test_cart_pendulum_full_mass_matrix() -> None:
+    # M = [[M + m, m l cos θ], [m l cos θ, m l²]], F = (m l θ'² sin θ, −m g l sin θ);
+    # Cramer: det = m l² (M + m sin² θ)
+    d = derived(CART_PENDULUM)
+    s = N(d)
+    c, sn = sp.cos(s.theta), sp.sin(s.theta)
+    Mm = [[s.M + s.m, s.m * s.l * c], [s.m * s.l * c, s.m * s.l**2]]
+    F = [s.m * s.l * s.theta_dot**2 * sn, -s.m * s.g * s.l * sn]
+    assert_matrix(d.mass_matrix, Mm, "M")
+    assert_matrix(d.forcing, [[F[0]], [F[1]]], "F")
+    det = Mm[0][0] * Mm[1][1] - Mm[0][1] * Mm[1][0]
+    s_dd = (F[0] * Mm[1][1] - Mm[0][1] * F[1]) / det
+    th_dd = (Mm[0][0] * F[1] - Mm[1][0] * F[0]) / det
+    assert_accelerations(d, {"s": s_dd, "theta": th_dd})
+    T = ((s.M + s.m) * s.s_dot**2 + 2 * s.m * s.l * c * s.s_dot * s.theta_dot) / 2 + (
+        s.m * s.l**2 * s.theta_dot**2 / 2
+    )
+    assert same(d.kinetic, T)
+    residuals = [
+        Mm[0][0] * s.s_ddot + Mm[0][1] * s.theta_ddot - F[0],
+        Mm[1][0] * s.s_ddot + Mm[1][1] * s.theta_ddot - F[1],
+    ]
+    assert_equations(d, residuals)
+    M2, F2 = equations_of_motion(d.system)
+    assert_matrix(M2, Mm, "equations_of_motion M")
+    assert_matrix(F2, [[F[0]], [F[1]]], "equations_of_motion F")
+
+
+def test_a_moment_of_inertia_that_depends_on_a_coordinate() -> None:
+    # T = ½ (I0 + mu r²) θ'² + ½ mu r'²: mu r'' = mu r θ'² − k r,
+    # (I0 + mu r²) θ'' = −2 mu r r' θ'
+    d = derived(VARIABLE_INERTIA)
+    s = N(d)
+    inertia = s.I0 + s.mu * s.r**2
+    assert_matrix(d.mass_matrix, [[s.mu, 0], [0, inertia]], "M")
+    Fr = s.mu * s.r * s.theta_dot**2 - s.k * s.r
+    Fth = -2 * s.mu * s.r * s.r_dot * s.theta_dot
+    assert_matrix(d.forcing, [[Fr], [Fth]], "F")
+    assert_accelerations(d, {"r": Fr / s.mu, "theta": Fth / inertia})
+    assert same(d.kinetic, inertia * s.theta_dot**2 / 2 + s.mu * s.r_dot**2 / 2)
+
+
+def test_fixed_constraint_multiplier_is_the_normal_force() -> None:
+    # slope: A = (sin α, −cos α), b = 0; m q'' = (0, −m g) + λ A, A q'' = 0:
+    # λ = −m g cos α; x'' = −g sin α cos α, y'' = −g sin² α
+    d = derived(SLOPE)
+    s = N(d)
+    al = s.alpha
+    assert_matrix(d.constraint_jacobian, [[sp.sin(al), -sp.cos(al)]], "A")
+    assert_matrix(d.constraint_bias, [[0]], "b")
+    assert_accelerations(d, {"x": -s.g * sp.sin(al) * sp.cos(al), "y": -s.g * sp.sin(al) ** 2})
+
+
+def test_singular_mass_matrix_is_reported() -> None:
+    d = derived(SINGULAR)
+    assert d.accelerations is None
+    assert d.solve_status == "singular"
+    assert any("singular" in note for note in d.notes)
+    s = N(d)
+    assert_matrix(d.mass_matrix, [[s.m, 0], [0, 0]], "M")
+    assert_matrix(d.forcing, [[-s.k * (s.x - s.y)], [s.k * (s.x - s.y)]], "F")
+
+
+def test_solve_options() -> None:
+    d = derived(CART_PENDULUM, solve="never")
+    assert d.accelerations is None and d.solve_status == "not requested"
+    d = derived(CART_PENDULUM, solve="always")
+    assert d.solve_status == "solved" and d.accelerations is not None
+    with pytest.raises(ValueError, match="solve must be"):
+        derive(system(COUPLED), solve="sometimes")
+
+
+def test_without_simplification_the_values_are_the_same() -> None:
+    for text in (CART_PENDULUM, WIRE, SHAKEN):
+        plain, tidy = derived(text, simplify=False), derived(text)
+        assert plain.accelerations is not None and tidy.accelerations is not None
+        for q in tidy.state.q:
+            assert same(plain.accelerations[q], tidy.accelerations[q])
+        for a, b in zip(plain.equations, tidy.equations, strict=True):
+            ratio = sp.cancel(sp.together(a / b))  # the positive factors divided out
+            assert ratio != 0 and not ratio.free_symbols & {*tidy.state.qdd, *tidy.multipliers}
+            assert ratio.free_symbols <= {p.symbol for p in tidy.system.parameters}
+
+
+def test_large_coupled_systems_keep_the_mass_matrix_form() -> None:
+    # six coupled unknowns under solve="auto": the note explains, M q'' = F is still exact
+    text = """
+coordinates: [a, b, c, d, e, f]
+parameters: [m, k]
+particles:
+  p: {mass: m, position: ['a + b', 'b + c', 'c + d']}
+  r: {mass: m, position: ['d + e', 'e + f', 'f + a']}
+potential: k*(a**2 + b**2 + c**2 + d**2 + e**2 + f**2)/2
+"""
+    d = derive(system(text))
+    assert d.solve_status == "skipped"
+    assert d.accelerations is None
+    assert any("mass-matrix form" in note for note in d.notes)

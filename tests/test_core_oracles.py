@@ -20,6 +20,8 @@ import pytest
 import sympy as sp
 from physics_refs import exactly_zero
 
+from lagrange_cli.conserved import conserved_quantities
+from lagrange_cli.hamiltonian import hamiltonian, momentum_symbol
 from lagrange_cli.mechanics import (
     Derivation,
     derive,
@@ -431,3 +433,216 @@ potential: k*(a**2 + b**2 + c**2 + d**2 + e**2 + f**2)/2
     assert d.solve_status == "skipped"
     assert d.accelerations is None
     assert any("mass-matrix form" in note for note in d.notes)
+
+
+# -- the Hamiltonian -------------------------------------------------------------------------------
+
+
+def momenta(d: Derivation) -> list[sp.Symbol]:
+    return [momentum_symbol(q) for q in d.state.q]
+
+
+def assert_hamiltonian(
+    d: Derivation,
+    H: sp.Expr,
+    velocities: list[sp.Expr],
+    rates: list[sp.Expr],
+    momentum_expressions: list[sp.Expr],
+) -> None:
+    h = hamiltonian(d)
+    assert h.note == ""
+    assert h.momenta == tuple(momenta(d))
+    for ours, ref in zip(h.momentum_expressions, momentum_expressions, strict=True):
+        assert same(ours, ref), f"p = {ours}, expected {ref}"
+    assert h.hamiltonian is not None and h.velocities is not None
+    assert h.momentum_rates is not None
+    assert same(h.hamiltonian, H), f"H = {h.hamiltonian}, expected {H}"
+    for ours, ref in zip(h.velocities, velocities, strict=True):
+        assert same(ours, ref), f"q' = {ours}, expected {ref}"
+    assert len(h.momentum_rates) == len(rates)
+    for ours, ref in zip(h.momentum_rates, rates, strict=True):
+        assert same(ours, ref), f"p' = {ours}, expected {ref}"
+
+
+def test_hamiltonian_with_explicit_time_in_kinetic() -> None:
+    # p = m (x' − u), u = a w sin wt: H = p²/2m + p u + k x²/2, x' = p/m + u, p' = −k x
+    d = derived(SHAKEN)
+    s = N(d)
+    (p,) = momenta(d)
+    u = s.a * s.w * sp.sin(s.w * s.t)
+    assert_hamiltonian(
+        d,
+        p**2 / (2 * s.m) + p * u + s.k * s.x**2 / 2,
+        [p / s.m + u],
+        [-s.k * s.x],
+        [s.m * (s.x_dot - u)],
+    )
+
+
+def test_hamiltonian_of_a_charge_is_the_minimal_coupling_one() -> None:
+    # p = m v + q A: H = (p − q A)²/2m with A = B/2 (−y, x)
+    d = derived(CHARGE)
+    s = N(d)
+    px, py = momenta(d)
+    B = s.B0 + s.B1 * sp.sin(s.w * s.t)
+    kx, ky = px + s.q * B * s.y / 2, py - s.q * B * s.x / 2  # m v
+    assert_hamiltonian(
+        d,
+        (kx**2 + ky**2) / (2 * s.m),
+        [kx / s.m, ky / s.m],
+        [ky * s.q * B / (2 * s.m), -kx * s.q * B / (2 * s.m)],
+        [s.m * s.x_dot - s.q * B * s.y / 2, s.m * s.y_dot + s.q * B * s.x / 2],
+    )
+
+
+def test_hamiltonian_carries_dissipation_and_forces() -> None:
+    # p = m l² θ' + β with β = −m a w l sin(wt) cos θ; H = (p − β)²/(2 m l²) − L₀,
+    # L₀ = m a² w² sin²(wt)/2 + m g l cos θ; p' = −∂H/∂θ + (τ cos wt − b) θ'(θ, p, t)
+    d = derived(DRIVEN_PENDULUM)
+    s = N(d)
+    (p,) = momenta(d)
+    th, wt = s.theta, s.w * s.t
+    beta = -s.m * s.a * s.w * s.l * sp.sin(wt) * sp.cos(th)
+    L0 = s.m * s.a**2 * s.w**2 * sp.sin(wt) ** 2 / 2 + s.m * s.g * s.l * sp.cos(th)
+    H = (p - beta) ** 2 / (2 * s.m * s.l**2) - L0
+    velocity = (p - beta) / (s.m * s.l**2)
+    rate = -sp.diff(H, th) + (s.tau * sp.cos(wt) - s.b) * velocity
+    assert_hamiltonian(d, H, [velocity], [rate], [s.m * s.l**2 * s.theta_dot + beta])
+
+
+def test_hamiltonian_with_a_moving_constraint() -> None:
+    # H = (px² + py²)/2m; p' = −∂R/∂q' + λ A with r' = (px cos θ + py sin θ)/m
+    d = derived(WIRE)
+    s = N(d)
+    px, py = momenta(d)
+    th = s.omega * s.t
+    slide = (px * sp.cos(th) + py * sp.sin(th)) / s.m
+    lam = s.lambda_1
+    assert_hamiltonian(
+        d,
+        (px**2 + py**2) / (2 * s.m),
+        [px / s.m, py / s.m],
+        [
+            -s.c * slide * sp.cos(th) + lam * sp.sin(th),
+            -s.c * slide * sp.sin(th) - lam * sp.cos(th),
+        ],
+        [s.m * s.x_dot, s.m * s.y_dot],
+    )
+
+
+def test_hamiltonian_with_a_full_mass_matrix() -> None:
+    # H = ½ pᵀ M⁻¹ p + U, q' = M⁻¹ p, p' = −∂H/∂q (M⁻¹ of the hand-written M)
+    d = derived(CART_PENDULUM)
+    s = N(d)
+    p = sp.Matrix(momenta(d))
+    c = sp.cos(s.theta)
+    M = sp.Matrix([[s.M + s.m, s.m * s.l * c], [s.m * s.l * c, s.m * s.l**2]])
+    inverse = M.inv()
+    H = (p.T * inverse * p)[0] / 2 - s.m * s.g * s.l * c
+    v = inverse * p
+    assert_hamiltonian(
+        d,
+        H,
+        list(v),
+        [-sp.diff(H, s.s), -sp.diff(H, s.theta)],
+        [
+            (s.M + s.m) * s.s_dot + s.m * s.l * c * s.theta_dot,
+            s.m * s.l * c * s.s_dot + s.m * s.l**2 * s.theta_dot,
+        ],
+    )
+
+
+def test_no_hamiltonian_where_the_mass_matrix_is_singular() -> None:
+    h = hamiltonian(derived(SINGULAR))
+    assert h.hamiltonian is None and h.velocities is None and h.momentum_rates is None
+    assert "singular" in h.note
+
+
+def test_hamiltonian_of_a_lagrangian_not_quadratic_in_the_velocity() -> None:
+    # L = m x'²/2 + e x'⁴/4 − k x²/2 has no unique inverse of p = m x' + e x'³ → no H;
+    # L = x' exp(x)... : here a cubic with one real root is refused as not unique.
+    text = """
+coordinates: [x]
+parameters: [m, e, k]
+kinetic: m*x_dot**2/2 + e*x_dot**4/4
+potential: k*x**2/2
+"""
+    h = hamiltonian(derive(system(text)))
+    assert h.hamiltonian is None
+    assert "not quadratic" in h.note
+    assert len(h.momentum_expressions) == 1
+    s = N(derive(system(text)))
+    assert same(h.momentum_expressions[0], s.m * s.x_dot + s.e * s.x_dot**3)
+
+
+# -- conserved quantities --------------------------------------------------------------------------
+
+
+def quantities(text: str) -> dict[str, tuple[sp.Expr, bool | None]]:
+    report = conserved_quantities(derived(text))
+    return {c.name: (c.expression, c.equals_total_energy) for c in report.quantities}
+
+
+def test_cyclic_angle_and_energy_of_a_central_force() -> None:
+    d = derived(POLAR)
+    s = N(d)
+    found = quantities(POLAR)
+    assert set(found) == {"p_phi", "h"}
+    assert same(found["p_phi"][0], s.m * s.r**2 * s.phi_dot)
+    T = s.m * (s.r_dot**2 + s.r**2 * s.phi_dot**2) / 2
+    assert same(found["h"][0], T + s.k * s.r**2 / 2)
+    assert found["h"][1] is True
+
+
+def test_nothing_is_conserved_under_time_dependence_forces_and_friction() -> None:
+    for text in (SHAKEN, CHARGE, DRIVEN_PENDULUM, WIRE, COUPLED):
+        assert quantities(text) == {}, text
+    report = conserved_quantities(derived(WIRE))
+    assert any(r.startswith("p_x is not conserved") for r in report.remarks)
+    assert any(r.startswith("h is not conserved") for r in report.remarks)
+
+
+def test_energy_function_of_a_rotating_tube_is_not_the_total_energy() -> None:
+    # bead in a tube turning at omega: L = m (r'² + ω² r²)/2, h = m (r'² − ω² r²)/2 ≠ T + U
+    text = """
+coordinates: [r]
+parameters: [m, omega]
+particles:
+  bead: {mass: m, position: ['r*cos(omega*t)', 'r*sin(omega*t)']}
+"""
+    d = derived(text)
+    s = N(d)
+    found = quantities(text)
+    assert set(found) == {"h"}
+    assert same(found["h"][0], s.m * (s.r_dot**2 - s.omega**2 * s.r**2) / 2)
+    assert found["h"][1] is False
+
+
+def test_a_cyclic_coordinate_with_a_force_or_damping_is_not_conserved() -> None:
+    # a free particle in a plane: both momenta conserved; pushing x or damping y stops each
+    base = """
+coordinates: [x, y]
+parameters: [m, c, F]
+particles:
+  p: {mass: m, position: [x, y]}
+"""
+    free = quantities(base)
+    d = derived(base)
+    s = N(d)
+    assert set(free) == {"p_x", "p_y", "h"}
+    assert same(free["p_x"][0], s.m * s.x_dot) and same(free["p_y"][0], s.m * s.y_dot)
+    assert set(quantities(base + "forces: {x: F}\n")) == {"p_y"}
+    assert set(quantities(base + "dissipation: c*y_dot**2/2\n")) == {"p_x"}
+    assert set(quantities(base + "constraints: ['x - y']\n")) == {"h"}
+
+
+def test_energy_of_a_static_velocity_dependent_potential() -> None:
+    # constant B: L = m v²/2 + q B (x y' − y x')/2 has no explicit time: h = T (U is linear in
+    # the velocities, so h ≠ T + U)
+    text = CHARGE.replace("B: B0 + B1*sin(w*t)", "B: B0")
+    d = derived(text)
+    s = N(d)
+    found = quantities(text)
+    assert set(found) == {"h"}
+    assert same(found["h"][0], s.m * (s.x_dot**2 + s.y_dot**2) / 2)
+    assert found["h"][1] is False

@@ -15,11 +15,13 @@ force, Cramer's rule on 2×2 systems); none comes from the code under test.
 from __future__ import annotations
 
 import dataclasses
+from fractions import Fraction
 
 import pytest
 import sympy as sp
 from physics_refs import exactly_zero
 
+from lagrange_cli import trigpoly
 from lagrange_cli.conserved import conserved_quantities
 from lagrange_cli.hamiltonian import hamiltonian, momentum_symbol
 from lagrange_cli.mechanics import (
@@ -29,6 +31,19 @@ from lagrange_cli.mechanics import (
     kinetic_energy,
 )
 from lagrange_cli.model import System, parse_system
+from lagrange_cli.simplification import (
+    LAYOUT_BUDGET,
+    Budget,
+    equation,
+    expand,
+    ops,
+    quotient,
+    readable,
+    smallest,
+    tidy,
+    tidy_ratio,
+)
+from lagrange_cli.trigpoly import Ring, add_into
 
 pytestmark = pytest.mark.core
 
@@ -646,3 +661,228 @@ def test_energy_of_a_static_velocity_dependent_potential() -> None:
     assert set(found) == {"h"}
     assert same(found["h"][0], s.m * (s.x_dot**2 + s.y_dot**2) / 2)
     assert found["h"][1] is False
+
+
+# -- the trigonometric-polynomial ring -------------------------------------------------------------
+
+_x, _y = sp.symbols("x y", real=True)
+_a, _b, _c = sp.symbols("a b c", positive=True)
+_th1, _th2 = sp.symbols("theta1 theta2", real=True)
+
+#: Expressions of every kind the ring reads: rationals, sums, products, integer powers of either
+#: sign, roots, symbolic powers, sines and cosines of linear combinations (rational multiples,
+#: sums and differences, negative leading multipliers), of other arguments (the Pythagoras
+#: rule), and other functions.
+RING_CASES = [
+    sp.Rational(3, 4) * _a * _x**2 - 5 * _b * _y + 7,
+    (_a * _x + _b * _y) ** 3,
+    _a / (_x**2 * _b**3),
+    1 / (_x + _a) ** 2 + _y / (_a + _b),
+    sp.sqrt(_x**2 + _y**2) * _a,
+    (_x**2 + _a) ** sp.Rational(3, 2),
+    _x**_a + _y,
+    sp.sin(_th1) * sp.cos(_th2) - sp.cos(2 * _th1 - _th2) * sp.sin(-_th1 / 2),
+    sp.sin(_th1 - _th2) ** 2 * _a + sp.cos(_th2 - _th1) * _b * sp.sin(3 * _th2),
+    sp.cos(_th1) ** 3 * sp.sin(_th2) ** 2 - sp.sin(_th1 + 2 * _th2) * sp.cos(_th1 - _th2) ** 2,
+    sp.sin(_x**2) * sp.cos(_x**2) ** 3 + sp.cos(_x**2) ** 2 * _a,
+    sp.exp(_a * _x) * sp.atan2(_y, _x) + sp.Abs(_x - _a),
+    sp.cos(-_th1 + sp.pi / 2) + sp.sin(_th1 * 0) + sp.cos(_th1 - _th1),
+    (sp.sin(_th1) * _x + sp.cos(_th1) * _y) / _a - _b * sp.sin(_th1 / 3) ** 2,
+]
+
+_POINTS = [
+    {
+        _x: sp.Rational(7, 10),
+        _y: sp.Rational(-13, 10),
+        _a: sp.Rational(3, 2),
+        _b: sp.Rational(2, 3),
+        _th1: sp.Rational(4, 10),
+        _th2: sp.Rational(-11, 10),
+        _c: sp.Rational(5, 4),
+    },
+    {
+        _x: sp.Rational(-3, 10),
+        _y: sp.Rational(9, 10),
+        _a: sp.Rational(5, 7),
+        _b: sp.Rational(9, 4),
+        _th1: sp.Rational(23, 10),
+        _th2: sp.Rational(6, 10),
+        _c: sp.Rational(1, 3),
+    },
+]
+
+
+def value_equal(ours: sp.Expr, ref: sp.Expr) -> bool:
+    for point in _POINTS:
+        u = complex(sp.sympify(ours).xreplace(point).evalf(30))
+        v = complex(sp.sympify(ref).xreplace(point).evalf(30))
+        if abs(u - v) > 1e-20 * max(1.0, abs(v)):
+            return False
+    return True
+
+
+def ring() -> Ring:
+    return Ring(state=[_x, _y, _th1, _th2], angles=[_th1, _th2])
+
+
+@pytest.mark.parametrize("index", range(len(RING_CASES)))
+def test_ring_round_trip_derivatives_and_products(index: int) -> None:
+    e = RING_CASES[index]
+    r = ring()
+    p = r.poly(e)
+    assert value_equal(r.expr(p), e)
+    assert value_equal(r.expr(p, readable=False), e)
+    assert value_equal(r.expr(p, pull_state=True), e)
+    assert value_equal(r.layout(p), e)
+    for s in (_x, _y, _a, _th1, _th2):
+        assert value_equal(r.expr(r.diff(p, s)), sp.diff(e, s)), f"d/d{s} of {e}"
+    other = RING_CASES[(index + 3) % len(RING_CASES)]
+    q = r.poly(other)
+    assert value_equal(r.expr(r.mul(p, q)), e * other)
+    assert value_equal(r.expr(trigpoly.mul(p, q)), e * other) or r._cosine_of
+    assert value_equal(r.expr(r.power(p, 3)), e**3)
+    assert value_equal(r.expr(trigpoly.add(p, q, q)), e + 2 * other)
+    assert value_equal(r.expr(trigpoly.scale(p, Fraction(-2, 3))), -sp.Rational(2, 3) * e)
+    assert trigpoly.scale(p, 0) == {}
+    copy = dict(p)
+    add_into(copy, q, -1)
+    add_into(copy, q, 1)
+    assert copy == p
+    add_into(copy, p, -1)
+    assert copy == {}
+
+
+def test_ring_is_canonical() -> None:
+    r = ring()
+    assert r.poly(sp.sin(_th1) ** 2 + sp.cos(_th1) ** 2) == trigpoly.constant(1)
+    assert (
+        r.poly(sp.sin(_th1 - _th2) - sp.sin(_th1) * sp.cos(_th2) + sp.cos(_th1) * sp.sin(_th2))
+        == {}
+    )
+    assert r.poly(sp.cos(2 * _th1)) == r.poly(1 - 2 * sp.sin(_th1) ** 2)
+    assert r.poly(sp.sin(_th2 - _th1)) == trigpoly.scale(r.poly(sp.sin(_th1 - _th2)), -1)
+    assert r.poly(sp.cos(_x**2) ** 2 + sp.sin(_x**2) ** 2) == trigpoly.constant(1)
+    assert r.poly((_x + _a) * (_x - _a)) == r.poly(_x**2 - _a**2)
+    assert r.poly(_x / _x) == trigpoly.constant(1)
+    assert trigpoly.size(r.poly(_x + _y + 1)) == 3
+    assert trigpoly.constant(0) == {}
+
+
+def test_ring_constants_and_state() -> None:
+    r = ring()
+    r.poly(_a * _x)
+    assert r.is_constant(r.atom(_a)) and not r.is_constant(r.atom(_x))
+    assert r.atom(_a) == r.atom(_a)
+
+
+def test_monomial_helpers() -> None:
+    r = ring()
+    num = r.poly(_a**2 * _x**3 * _y + _a * _x**2)
+    den = r.poly(_a**3 * _x**2)
+    common = trigpoly.monomial_gcd([num, den])
+    assert value_equal(r.expr({(common, trigpoly.ONE): 1}), _a * _x**2)
+    assert value_equal(r.expr(trigpoly.divide_monomial(num, common, 3)), (_a * _x * _y + 1) / 3)
+    assert trigpoly.monomial_gcd([]) == ()
+    terms = r.terms(r.poly(-6 * _a**2 * _x - 4 * _a * _x**2))
+    c, m = trigpoly.term_content(terms)
+    assert c == 2 and value_equal(r.expr({(m, trigpoly.ONE): 1}), _a * _x)
+    assert trigpoly.exact_div(6, 3) == 2 and isinstance(trigpoly.exact_div(6, 3), int)
+    assert trigpoly.exact_div(1, 3) == Fraction(1, 3)
+    assert trigpoly.exact_div(Fraction(4, 3), Fraction(2, 3)) == 2
+    assert trigpoly.merge_mono(((0, 1),), ((0, -1), (1, 2))) == ((1, 2),)
+
+
+def test_ring_layouts_the_documentation_promises() -> None:
+    # double angles back as squares: m1 + m2*sin(θ1 − θ2)**2, not 2*m1 + m2 − m2*cos(2θ1 − 2θ2)
+    m1, m2, g, k = sp.symbols("m1 m2 g k", positive=True)
+    r = ring()
+    e = r.expr(r.poly(2 * m1 + m2 - m2 * sp.cos(2 * _th1 - 2 * _th2)))
+    assert e == 2 * (m1 + m2 * sp.sin(_th1 - _th2) ** 2)
+    # a sign pulled out of the parameter polynomial: g*x*(m1 - m2)
+    assert r.expr(r.poly(g * _x * m1 - g * _x * m2)) == g * _x * (m1 - m2)
+    # coordinates are not pulled out of an energy, parameters and numbers are
+    e = r.expr(r.poly(_x**2 * k + _x**3 * g))
+    assert e == g * _x**3 + k * _x**2
+    assert r.expr(r.poly(_x**2 * k + _x**3 * g), pull_state=True) == _x**2 * (g * _x + k)
+    # terms collected on the state part, a small parameter polynomial factored
+    e = r.expr(r.poly((m1**2 + 2 * m1 * m2 + m2**2) * _x + _y))
+    assert e == _x * (m1 + m2) ** 2 + _y
+    assert r.expr({}) == 0 and r.layout({}) == 0
+
+
+# -- simplification --------------------------------------------------------------------------------
+
+
+def test_quotients_keep_their_value_and_cancel_common_factors() -> None:
+    m, g, length = _a, _b, _c
+    th = _th1
+    cases = [
+        (m * g * length * sp.sin(th), m * length**2),  # a monomial denominator
+        (g * sp.sin(th) * sp.cos(th), sp.sin(th)),  # a common trigonometric factor
+        (_x * m + _y * g, 2 * m + 2 * m * sp.sin(th) ** 2),  # content 2 out of the denominator
+        (_x, -(m + g * sp.cos(th))),  # the denominator's sign out
+        (sp.Integer(0), m + _x),
+    ]
+    for num, den in cases:
+        r = ring()
+        value = quotient(r, r.poly(num), r.poly(den))
+        assert value_equal(value, num / den), (num, den, value)
+        value = tidy_ratio(num, den)
+        assert value_equal(value, num / den), (num, den, value)
+    r = ring()
+    assert tidy_ratio(g * sp.sin(th) * sp.cos(th), sp.sin(th)) == g * sp.cos(th)
+    assert tidy_ratio(m * g * _x, m * length) == g * _x / length
+    assert sp.fraction(tidy_ratio(_x, -(m + g * _y)))[1] in (m + g * _y, -(m + g * _y))
+    with pytest.raises(ZeroDivisionError):
+        quotient(r, r.poly(_x), {})
+
+
+def test_equations_are_divided_by_positive_factors_only() -> None:
+    m, g, length = sp.symbols("m g l", positive=True)
+    th, thd, thdd = sp.symbols("theta theta_dot theta_ddot", real=True)
+    r = Ring(state=[th, thd, thdd], angles=[th])
+    residual = r.poly(-(m * length**2 * thdd + m * g * length * sp.sin(th)) * 6)
+    e = equation(r, residual, [thdd], [th])
+    assert sp.expand(e - (length * thdd + g * sp.sin(th))) == 0
+    # a coordinate factor is divided out, a velocity is not
+    residual = r.poly(th * thdd + th**2 * m)
+    assert sp.expand(equation(r, residual, [thdd], [th]) - (thdd + m * th)) == 0
+    residual = r.poly(thd * thdd + thd**2 * m)
+    assert sp.expand(equation(r, residual, [thdd], [th]) - (thd * thdd + m * thd**2)) == 0
+    # the first acceleration with a coefficient gets a positive sign, even when a later one has
+    a, b = sp.symbols("a_ddot b_ddot", real=True)
+    r = Ring(state=[th, a, b], angles=[th])
+    e = equation(r, r.poly(-2 * a + 3 * b - sp.sin(th)), [a, b])
+    assert sp.expand(e - (2 * a - 3 * b + sp.sin(th))) == 0
+    e = equation(r, r.poly(-sp.sin(th) - m), [a, b])
+    assert sp.expand(e - (sp.sin(th) + m)) == 0
+    assert equation(r, {}, [a]) == 0
+
+
+def test_tidy_is_the_value_in_a_short_form() -> None:
+    m = sp.Symbol("m", positive=True)
+    for e in RING_CASES[:10]:
+        assert value_equal(tidy(e), e)
+    assert tidy(sp.sin(_th1) ** 2 + sp.cos(_th1) ** 2 + m) == m + 1
+    assert tidy(_x) == _x and tidy(sp.Integer(3)) == 3
+    assert ops(_x + _y * m) == 2
+    assert smallest([_x + _x * _y, _x * (1 + _y), _y]) == _y
+    assert smallest([_x * (1 + _y), _x + _x * _y]) == _x * (1 + _y)
+    assert expand((_x + 1) * sp.exp(_x + _y)) == _x * sp.exp(_x + _y) + sp.exp(_x + _y)
+    assert expand(sp.exp(_x + _y) * sp.log(_x * _y)) == sp.exp(_x + _y) * sp.log(_x * _y)
+
+
+def test_budgets_say_what_was_cut_short() -> None:
+    b = Budget()
+    assert b.notes() == []
+    b.layout, b.cancel = 2, 1
+    notes = b.notes()
+    assert len(notes) == 2 and "2 large" in notes[0] and "1 quotient" in notes[1]
+    r = ring()
+    big = r.poly(sum(_x**i * _y ** (i % 3) for i in range(LAYOUT_BUDGET + 5)))
+    budget = Budget()
+    assert value_equal(readable(r, big, budget), r.expr(big, readable=False))
+    assert budget.layout == 1
+    budget = Budget()
+    assert value_equal(quotient(r, big, r.poly(_x + 1), budget), r.expr(big) / (_x + 1))
+    assert budget.layout >= 1

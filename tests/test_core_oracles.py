@@ -15,13 +15,13 @@ force, Cramer's rule on 2×2 systems); none comes from the code under test.
 from __future__ import annotations
 
 import dataclasses
+import random
 from fractions import Fraction
 
 import pytest
 import sympy as sp
-from physics_refs import exactly_zero
 
-from lagrange_cli import trigpoly
+from lagrange_cli import rigid3d, trigpoly
 from lagrange_cli.conserved import conserved_quantities
 from lagrange_cli.hamiltonian import hamiltonian, momentum_symbol
 from lagrange_cli.mechanics import (
@@ -134,6 +134,17 @@ kinetic: mu*r_dot**2/2
 potential: k*r**2/2
 """
 
+#: Two rods: the first one's inertia grows with time, I(t) = I0 (1 + t) (set in the test),
+#: the second, on the same axle, has a constant one: (I(t) + J) θ'' = −I0 θ' − k θ.
+GROWING_INERTIA = """
+coordinates: [theta]
+parameters: [I0, J, k]
+rigid_bodies:
+  growing: {mass: 1, position: [0, 0], inertia: I0, angle: theta}
+  fixed: {mass: 1, position: [0, 0], inertia: J, angle: theta}
+potential: k*theta**2/2
+"""
+
 #: A free particle in a plane, in polar coordinates (a cyclic angle: p_phi conserved).
 POLAR = """
 coordinates: [r, phi]
@@ -173,6 +184,10 @@ def system(text: str) -> System:
         mu, r = (next(p.symbol for p in out.parameters if p.name == "mu"), out.state.q[0])
         varying = dataclasses.replace(rod, inertia=rod.inertia + mu * r**2)
         out = dataclasses.replace(out, rigid_bodies=(varying,))
+    if text == GROWING_INERTIA:
+        growing, fixed = out.rigid_bodies
+        varying = dataclasses.replace(growing, inertia=growing.inertia * (1 + out.state.time))
+        out = dataclasses.replace(out, rigid_bodies=(varying, fixed))
     return out
 
 
@@ -199,8 +214,26 @@ class N:
         return self.__dict__["table"][name]
 
 
+def _value(symbol: sp.Symbol, k: int) -> sp.Float:
+    """A reproducible value for ``symbol`` at point ``k`` (positive where the symbol is)."""
+    rng = random.Random(f"{symbol.name}/{k}")
+    v = rng.uniform(0.35, 1.65)
+    if not symbol.is_positive and rng.random() < 0.5:
+        v = -v
+    return sp.Float(v, 25)
+
+
 def same(ours: sp.Expr, ref: sp.Expr) -> bool:
-    return exactly_zero(sp.sympify(ours) - ref)
+    """``ours`` equals ``ref``: their values agree to 1e-15 at three points of all symbols
+    (cheaper than a proof, and a wrong sign or factor is never that close)."""
+    a, b = sp.sympify(ours), sp.sympify(ref)
+    symbols = a.free_symbols | b.free_symbols
+    for k in range(3):
+        point = {s: _value(s, k) for s in symbols}
+        u, v = complex(a.xreplace(point).evalf(25)), complex(b.xreplace(point).evalf(25))
+        if abs(u - v) > 1e-15 * max(1.0, abs(u), abs(v)):
+            return False
+    return True
 
 
 def assert_matrix(ours: sp.MatrixBase, ref: list[list[sp.Expr]], what: str) -> None:
@@ -390,6 +423,29 @@ def test_a_moment_of_inertia_that_depends_on_a_coordinate() -> None:
     assert_matrix(d.forcing, [[Fr], [Fth]], "F")
     assert_accelerations(d, {"r": Fr / s.mu, "theta": Fth / inertia})
     assert same(d.kinetic, inertia * s.theta_dot**2 / 2 + s.mu * s.r_dot**2 / 2)
+
+
+def test_a_moment_of_inertia_that_grows_with_time() -> None:
+    # L = ½ (I0 (1 + t) + J) θ'² − ½ k θ²: d/dt ∂L/∂θ' = (I0 (1 + t) + J) θ'' + I0 θ'
+    d = derived(GROWING_INERTIA)
+    s = N(d)
+    inertia = s.I0 * (1 + s.t) + s.J
+    assert_matrix(d.mass_matrix, [[inertia]], "M")
+    assert_matrix(d.forcing, [[-s.I0 * s.theta_dot - s.k * s.theta]], "F")
+    assert same(d.kinetic, inertia * s.theta_dot**2 / 2)
+    assert_accelerations(d, {"theta": (-s.I0 * s.theta_dot - s.k * s.theta) / inertia})
+
+
+def test_the_expansion_budget_keeps_the_mass_matrix_form(monkeypatch: pytest.MonkeyPatch) -> None:
+    # the cart pendulum's determinant m l² (M + m sin²θ) has 3 terms in the ring
+    from lagrange_cli import mechanics
+
+    monkeypatch.setattr(mechanics, "EXPANSION_BUDGET", 2)
+    d = derive(system(CART_PENDULUM), solve="always")
+    assert d.accelerations is None and d.solve_status == "skipped"
+    assert any("exceeds 3 terms (budget 2)" in note for note in d.notes)
+    monkeypatch.setattr(mechanics, "EXPANSION_BUDGET", 3)
+    assert derive(system(CART_PENDULUM), solve="always").solve_status == "solved"
 
 
 def test_fixed_constraint_multiplier_is_the_normal_force() -> None:
@@ -886,3 +942,157 @@ def test_budgets_say_what_was_cut_short() -> None:
     budget = Budget()
     assert value_equal(quotient(r, big, r.poly(_x + 1), budget), r.expr(big) / (_x + 1))
     assert budget.layout >= 1
+
+
+# -- rigid bodies in three dimensions --------------------------------------------------------------
+
+#: A symmetric top with its tip fixed (ZXZ Euler angles): Goldstein §5.7,
+#: T = ½ I1 (θ'² + φ'² sin²θ) + ½ I3 (ψ' + φ' cos θ)², U = M g l cos θ.
+TOP = """
+coordinates: [phi, theta, psi]
+parameters: [M, g, l, I1, I3]
+rigid_bodies:
+  top:
+    mass: M
+    position: ['l*sin(theta)*sin(phi)', '-l*sin(theta)*cos(phi)', 'l*cos(theta)']
+    orientation: {sequence: ZXZ, angles: [phi, theta, psi]}
+    inertia: [I1, I1, I3]
+potential: M*g*l*cos(theta)
+"""
+
+#: A body turning about the fixed z axis, given by its rotation matrix, with products of
+#: inertia: only Izz matters, T = ½ Izz φ'².
+TURNTABLE = """
+coordinates: [phi]
+parameters: [Ixx, Iyy, Izz, Ixy, Iyz, Izx, k]
+rigid_bodies:
+  table:
+    mass: 1
+    position: [0, 0, 0]
+    orientation:
+      matrix: [['cos(phi)', '-sin(phi)', 0], ['sin(phi)', 'cos(phi)', 0], [0, 0, 1]]
+    inertia: [Ixx, Iyy, Izz, Ixy, Iyz, Izx]
+potential: k*phi**2/2
+"""
+
+
+def test_symmetric_top_kinetic_energy_and_equations() -> None:
+    d = derived(TOP, solve="never")
+    s = N(d)
+    th = s.theta
+    T_rot = (
+        s.I1 * (s.theta_dot**2 + s.phi_dot**2 * sp.sin(th) ** 2) / 2
+        + s.I3 * (s.psi_dot + s.phi_dot * sp.cos(th)) ** 2 / 2
+    )
+    T = T_rot + s.M * s.l**2 * (s.theta_dot**2 + s.phi_dot**2 * sp.sin(th) ** 2) / 2
+    assert same(d.kinetic, T)
+    assert same(kinetic_energy(d.system), T)
+    A = s.I1 + s.M * s.l**2  # the moment about the tip
+    # M from ∂²T/∂q'²; F from the general rule, written out for θ (the simplest row):
+    # F_θ = ∂L/∂θ = A φ'² sin θ cos θ − I3 ω3 φ' sin θ + M g l sin θ, ω3 = ψ' + φ' cos θ
+    Mm = [
+        [A * sp.sin(th) ** 2 + s.I3 * sp.cos(th) ** 2, 0, s.I3 * sp.cos(th)],
+        [0, A, 0],
+        [s.I3 * sp.cos(th), 0, s.I3],
+    ]
+    assert_matrix(d.mass_matrix, Mm, "M")
+    w3 = s.psi_dot + s.phi_dot * sp.cos(th)
+    F_theta = (
+        A * s.phi_dot**2 * sp.sin(th) * sp.cos(th)
+        - s.I3 * w3 * s.phi_dot * sp.sin(th)
+        + s.M * s.g * s.l * sp.sin(th)
+    )
+    assert same(d.forcing[1], F_theta)
+    # φ and ψ are cyclic: p_φ = (A sin²θ + I3 cos²θ) φ' + I3 cos θ ψ', p_ψ = I3 ω3
+    found = {c.name: c.expression for c in conserved_quantities(d).quantities}
+    assert set(found) == {"p_phi", "p_psi", "h"}
+    assert same(found["h"], T + s.M * s.g * s.l * sp.cos(th))
+    assert same(found["p_phi"], Mm[0][0] * s.phi_dot + Mm[0][2] * s.psi_dot)
+    assert same(found["p_psi"], s.I3 * w3)
+
+
+def test_products_of_inertia_and_a_rotation_matrix() -> None:
+    d = derived(TURNTABLE)
+    s = N(d)
+    assert same(d.kinetic, s.Izz * s.phi_dot**2 / 2)
+    assert_accelerations(d, {"phi": -s.k * s.phi / s.Izz})
+
+
+def test_angular_velocity_of_every_sequence_matches_sympy_mechanics() -> None:
+    # ω of B in N in B's axes, from sympy.physics.mechanics' orient_body_fixed, for all 12
+    from sympy.physics import mechanics as me
+
+    from lagrange_cli.symbols import State
+
+    st = State.make("t", ["q1", "q2", "q3"])
+    q, qd = st.q, st.qd
+    f = me.dynamicsymbols("f1:4")
+    back = {**{fi.diff(): v for fi, v in zip(f, qd, strict=True)}, **dict(zip(f, q, strict=True))}
+    point = {q[0]: 0.3, q[1]: -0.7, q[2]: 1.1, qd[0]: 0.5, qd[1]: -1.3, qd[2]: 0.8}
+    for seq in rigid3d.SEQUENCES:
+        N_ = me.ReferenceFrame("N")
+        B = me.ReferenceFrame("B")
+        B.orient_body_fixed(N_, tuple(f), seq)
+        w = B.ang_vel_in(N_)
+        ref = [me.msubs(w.dot(axis), back) for axis in (B.x, B.y, B.z)]
+        R = rigid3d.sequence_rotation(seq, q)
+        assert (R - me.msubs(N_.dcm(B), back)).applyfunc(lambda e: e.xreplace(point)).norm() < 1e-12
+        for ours in (
+            rigid3d.sequence_angular_velocity(seq, q, st),
+            rigid3d.angular_velocity(R, st) if seq in ("ZXZ", "XYZ", "YZX") else None,
+        ):
+            if ours is None:
+                continue
+            for o, r in zip(ours, ref, strict=True):
+                assert abs(float((o - r).xreplace(point))) < 1e-12, (seq, o, r)
+
+
+def test_inertia_tensors_and_rotation_checks() -> None:
+    a, b, c, d, e, f = sp.symbols("a b c d e f")
+    assert rigid3d.inertia_matrix((a, b, c)) == sp.diag(a, b, c)
+    assert rigid3d.inertia_matrix((a, b, c, d, e, f)) == sp.Matrix(
+        [[a, d, f], [d, b, e], [f, e, c]]
+    )
+    with pytest.raises(ValueError):
+        rigid3d.inertia_matrix((a, b))
+    with pytest.raises(ValueError):
+        rigid3d.sequence_rotation("ZZX", (a, b, c))
+    with pytest.raises(ValueError):
+        rigid3d.sequence_rotation("ZXZ", (a, b))
+    th = sp.Symbol("theta", real=True)
+    assert rigid3d.rotation_problem(rigid3d.sequence_rotation("ZYX", (th, 2 * th, a))) is None
+    assert rigid3d.rotation_problem(sp.eye(3)) is None
+    stretched = sp.Matrix([[2, 0, 0], [0, 1, 0], [0, 0, 1]])
+    assert "not orthogonal" in (rigid3d.rotation_problem(stretched) or "")
+    mirror = sp.Matrix([[-1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    assert "determinant" in (rigid3d.rotation_problem(mirror) or "")
+    assert rigid3d.axis_rotation("x", th) == sp.Matrix(
+        [[1, 0, 0], [0, sp.cos(th), -sp.sin(th)], [0, sp.sin(th), sp.cos(th)]]
+    )
+    assert rigid3d.axis_rotation("Y", th) == sp.Matrix(
+        [[sp.cos(th), 0, sp.sin(th)], [0, 1, 0], [-sp.sin(th), 0, sp.cos(th)]]
+    )
+
+
+def test_body_kinetic_energies() -> None:
+    d = derived(TOP, solve="never")
+    s = N(d)
+    (top,) = d.system.rigid_bodies
+    th = s.theta
+    trans = s.M * s.l**2 * (s.theta_dot**2 + s.phi_dot**2 * sp.sin(th) ** 2) / 2
+    assert same(rigid3d.translational_kinetic_energy(top, d.state), trans)
+    rot = (
+        s.I1 * (s.theta_dot**2 + s.phi_dot**2 * sp.sin(th) ** 2) / 2
+        + s.I3 * (s.psi_dot + s.phi_dot * sp.cos(th)) ** 2 / 2
+    )
+    assert same(rigid3d.rotational_kinetic_energy(top, d.state), rot)
+    assert same(rigid3d.body_kinetic_energy(top, d.state), trans + rot)
+    assert same(rigid3d.rotational_energy(d.system), rot)
+    assert set(rigid3d.rotation_matrices(d.system)) == {"top"}
+    assert rigid3d.rotation_matrix(top) is top.rotation
+    planar = derived(CART_PENDULUM).system.bodies[0]
+    assert rigid3d.rotational_kinetic_energy(planar, d.state) == 0
+    assert rigid3d.body_angular_velocity(planar, d.state) is None
+    for e in (sp.sin(th) ** 2 * s.M + sp.cos(th) ** 2 * s.M, s.M * (1 - sp.cos(th) ** 2)):
+        assert same(rigid3d.short(e), e)
+    assert rigid3d.short(s.M * sp.sin(th) ** 2 + s.M * sp.cos(th) ** 2) == s.M

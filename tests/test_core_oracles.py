@@ -448,6 +448,48 @@ def test_the_expansion_budget_keeps_the_mass_matrix_form(monkeypatch: pytest.Mon
     assert derive(system(CART_PENDULUM), solve="always").solve_status == "solved"
 
 
+def test_two_constraints_leave_a_line() -> None:
+    # f1 = x − y, f2 = z − c x: the particle moves along (1, 1, c) under gravity −g ẑ, so
+    # q'' = −g c (1, 1, c)/(2 + c²); Aᵀλ = m q'' − F gives λ1 = m g c/(2 + c²), λ2 = 2 m g/(2 + c²)
+    text = """
+coordinates: [x, y, z]
+parameters: [m, g, c]
+particles:
+  p: {mass: m, position: [x, y, z]}
+potential: m*g*z
+constraints: [x - y, z - c*x]
+"""
+    d = derived(text)
+    s = N(d)
+    k = s.g * s.c / (2 + s.c**2)
+    assert_accelerations(d, {"x": -k, "y": -k, "z": -k * s.c})
+    assert_matrix(d.constraint_jacobian, [[1, -1, 0], [-s.c, 0, 1]], "A")
+    at = {
+        s.x_ddot: -k,
+        s.y_ddot: -k,
+        s.z_ddot: -k * s.c,
+        s.lambda_1: s.m * k,
+        s.lambda_2: 2 * s.m * s.g / (2 + s.c**2),
+    }
+    for r in d.residuals:
+        assert same(r.xreplace(at), 0), r
+
+
+def test_a_kinetic_energy_with_only_a_cross_term() -> None:
+    # L = m x'y' − k x y: d/dt(m y') + k y = 0 and d/dt(m x') + k x = 0, though M has a zero
+    # diagonal
+    text = """
+coordinates: [x, y]
+parameters: [m, k]
+kinetic: m*x_dot*y_dot
+potential: k*x*y
+"""
+    d = derived(text)
+    s = N(d)
+    assert_matrix(d.mass_matrix, [[0, s.m], [s.m, 0]], "M")
+    assert_accelerations(d, {"x": -s.k * s.x / s.m, "y": -s.k * s.y / s.m})
+
+
 def test_fixed_constraint_multiplier_is_the_normal_force() -> None:
     # slope: A = (sin α, −cos α), b = 0; m q'' = (0, −m g) + λ A, A q'' = 0:
     # λ = −m g cos α; x'' = −g sin α cos α, y'' = −g sin² α

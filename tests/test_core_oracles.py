@@ -545,7 +545,23 @@ potential: k*(a**2 + b**2 + c**2 + d**2 + e**2 + f**2)/2
     d = derive(system(text))
     assert d.solve_status == "skipped"
     assert d.accelerations is None
-    assert any("mass-matrix form" in note for note in d.notes)
+    assert any(
+        "6 unknown accelerations and multipliers" in note and "mass-matrix form" in note
+        for note in d.notes
+    )
+
+
+def test_the_solve_budget_decides_auto(monkeypatch: pytest.MonkeyPatch) -> None:
+    # the cart pendulum's determinant has 3 terms: solved up to a budget of 3, not below
+    from lagrange_cli import mechanics
+
+    monkeypatch.setattr(mechanics, "SOLVE_BUDGET", 3)
+    assert derive(system(CART_PENDULUM)).solve_status == "solved"
+    monkeypatch.setattr(mechanics, "SOLVE_BUDGET", 2)
+    d = derive(system(CART_PENDULUM))
+    assert d.solve_status == "skipped" and d.accelerations is None
+    assert any("the determinant of M has 3 terms" in note for note in d.notes)
+    assert derive(system(CART_PENDULUM), solve="always").solve_status == "solved"
 
 
 # -- the Hamiltonian -------------------------------------------------------------------------------

@@ -473,6 +473,14 @@ constraints: [x - y, z - c*x]
     }
     for r in d.residuals:
         assert same(r.xreplace(at), 0), r
+    # multipliers are state, never a parameter to collect terms under: −λ1 + c λ2, not
+    # −(λ1 − c λ2)
+    first = d.equations[0]
+    for lam in (s.lambda_1, s.lambda_2):
+        holding = [a for a in sp.Add.make_args(first) if a.has(lam)]
+        assert len(holding) == 1, first
+        other = s.lambda_2 if lam == s.lambda_1 else s.lambda_1
+        assert not holding[0].has(other), f"{first}: {lam} and {other} in one term"
 
 
 def test_a_kinetic_energy_with_only_a_cross_term() -> None:

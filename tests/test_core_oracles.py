@@ -540,6 +540,14 @@ def test_without_simplification_the_values_are_the_same() -> None:
             assert ratio.free_symbols <= {p.symbol for p in tidy.system.parameters}
 
 
+def test_without_simplification_expressions_are_flat_sums() -> None:
+    # simplify=False lays nothing out: every shown expression is its own expansion
+    plain, tidy = derived(CART_PENDULUM, simplify=False), derived(CART_PENDULUM)
+    shown = [plain.kinetic, plain.lagrangian, *plain.mass_matrix, *plain.forcing]
+    assert all(e == sp.expand(e) for e in shown), shown
+    assert any(e != sp.expand(e) for e in [tidy.kinetic, tidy.lagrangian]), tidy.kinetic
+
+
 def test_large_coupled_systems_keep_the_mass_matrix_form() -> None:
     # six coupled unknowns under solve="auto": the note explains, M q'' = F is still exact
     text = """
@@ -687,6 +695,19 @@ def test_hamiltonian_with_a_full_mass_matrix() -> None:
             s.m * s.l * c * s.s_dot + s.m * s.l**2 * s.theta_dot,
         ],
     )
+
+
+def test_hamiltons_equations_say_when_they_carry_non_conservative_terms() -> None:
+    from lagrange_cli.hamiltonian import section
+
+    def note(text: str) -> str:
+        return " ".join(section(hamiltonian(derived(text)), "text").text_notes)
+
+    for text in (DRIVEN_PENDULUM, WIRE, COUPLED):  # damped and forced, damped, forced
+        assert "plus the non-conservative terms" in note(text), text
+    for text in (SHAKEN, CHARGE, CART_PENDULUM):
+        assert "non-conservative" not in note(text), text
+    assert "multipliers" in note(WIRE) and "multipliers" not in note(COUPLED)
 
 
 def test_no_hamiltonian_where_the_mass_matrix_is_singular() -> None:

@@ -1183,3 +1183,46 @@ def test_body_kinetic_energies() -> None:
     for e in (sp.sin(th) ** 2 * s.M + sp.cos(th) ** 2 * s.M, s.M * (1 - sp.cos(th) ** 2)):
         assert same(rigid3d.short(e), e)
     assert rigid3d.short(s.M * sp.sin(th) ** 2 + s.M * sp.cos(th) ** 2) == s.M
+
+
+def test_energy_function_when_t_is_not_a_quadratic_form() -> None:
+    # T with a term linear in the velocities and none free of them: h = T₂ + U ≠ T + U
+    linear = """
+coordinates: [x, y]
+parameters: [m, b, k]
+kinetic: m*(x_dot**2 + y_dot**2)/2 + b*x*y_dot
+potential: k*x**2/2
+"""
+    s = N(derived(linear))
+    h, total = quantities(linear)["h"]
+    assert total is False
+    assert same(h, s.m * (s.x_dot**2 + s.y_dot**2) / 2 + s.k * s.x**2 / 2)
+    # T quartic in the velocity (M depends on it): h = Σ q'∂L/∂q' − L = m x'²/2 + 3 e x'⁴/4 + U
+    quartic = """
+coordinates: [x]
+parameters: [m, e, k]
+kinetic: m*x_dot**2/2 + e*x_dot**4/4
+potential: k*x**2/2
+"""
+    s = N(derived(quartic))
+    h, total = quantities(quartic)["h"]
+    assert total is False
+    assert same(h, s.m * s.x_dot**2 / 2 + 3 * s.e * s.x_dot**4 / 4 + s.k * s.x**2 / 2)
+
+
+def test_energy_function_left_undecided_past_the_budget(monkeypatch: pytest.MonkeyPatch) -> None:
+    # a tube turning at omega: T at rest is m ω² r²/2, too large to decide with a budget of 1
+    from lagrange_cli import conserved
+
+    monkeypatch.setattr(conserved, "TIDY_BUDGET", 1)
+    text = """
+coordinates: [r]
+parameters: [m, omega]
+particles:
+  bead: {mass: m, position: ['r*cos(omega*t)', 'r*sin(omega*t)']}
+"""
+    report = conserved.conserved_quantities(derived(text))
+    (h,) = report.quantities
+    assert h.name == "h" and h.equals_total_energy is None
+    s = N(derived(text))
+    assert same(h.expression, s.m * (s.r_dot**2 - s.omega**2 * s.r**2) / 2)

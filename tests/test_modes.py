@@ -250,7 +250,10 @@ def test_about_a_point_that_is_not_an_equilibrium() -> None:
 
 # -- the command --------------------------------------------------------------------------------
 REFUSED = {"cartesian_pendulum", "rolling_disc_constrained", "kapitza_pendulum",
-           "damped_driven_oscillator"}  # fmt: skip
+           "damped_driven_oscillator",
+           # driven: explicit time in the kinetic energy, the field, the wind
+           "shaken_frame_oscillator", "charge_in_changing_field",
+           "drag_in_gusting_wind"}  # fmt: skip
 
 
 def _run(*args: str) -> Any:

@@ -32,8 +32,9 @@ REGION = [
 
 #: Survivors that cannot change any output (docs/testing.md lists them all, with reasons):
 #: ``zip(..., strict=True)`` weakened to ``strict=False``/``None`` or dropped — the zipped
-#: sequences always have the same length, so ``strict`` never fires.
-EQUIVALENT = re.compile(r"strict")
+#: sequences always have the same length, so ``strict`` never fires; the default ``factor`` of
+#: ``add_into_copy`` changed — every caller passes its factor.
+EQUIVALENT = re.compile(r"strict|def add_into_copy\(p: Poly, q: Poly, factor")
 
 # about a minute on two idle cores; the timeouts only guard against a hang on a loaded machine
 pytestmark = [pytest.mark.mutation, pytest.mark.timeout(960)]

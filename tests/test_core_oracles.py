@@ -231,7 +231,7 @@ def same(ours: sp.Expr, ref: sp.Expr) -> bool:
     for k in range(3):
         point = {s: _value(s, k) for s in symbols}
         u, v = complex(a.xreplace(point).evalf(25)), complex(b.xreplace(point).evalf(25))
-        if abs(u - v) > 1e-15 * max(1.0, abs(u), abs(v)):
+        if not abs(u - v) <= 1e-15 * max(1.0, abs(u), abs(v)):  # NaN or ∞ is never equal
             return False
     return True
 

@@ -1226,3 +1226,23 @@ particles:
     assert h.name == "h" and h.equals_total_energy is None
     s = N(derived(text))
     assert same(h.expression, s.m * (s.r_dot**2 - s.omega**2 * s.r**2) / 2)
+
+
+def test_hamiltonian_of_a_lagrangian_solved_for_the_velocity() -> None:
+    # L = m exp(x') − k x²/2: p = m exp(x'), x' = log(p/m), H = p log(p/m) − p + k x²/2, p' = −k x
+    text = """
+coordinates: [x]
+parameters: [m, k]
+kinetic: m*exp(x_dot)
+potential: k*x**2/2
+"""
+    d = derived(text)
+    s = N(d)
+    (p,) = momenta(d)
+    assert_hamiltonian(
+        d,
+        p * sp.log(p / s.m) - p + s.k * s.x**2 / 2,
+        [sp.log(p / s.m)],
+        [-s.k * s.x],
+        [s.m * sp.exp(s.x_dot)],
+    )

@@ -59,4 +59,5 @@ nav:
   - Python:
       - interop.md
   - performance.md
+  - testing.md
   - Gallery: gallery/index.md

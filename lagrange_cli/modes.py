@@ -406,17 +406,34 @@ def _structured(
 
 
 def _bezout(equations: Sequence[sp.Expr], unknowns: Sequence[sp.Symbol]) -> int:
-    """A Bézout-like size of the system: the product of the equations' total degrees, with each
-    sine and cosine counted as one more variable (a large number when not polynomial).
+    """A Bézout-like size of the system: the product of the equations' total degrees, with the
+    sines and cosines of the unknowns counted as one more variable, raised to the multiplicity of
+    their argument (a large number when not polynomial, or an argument not linear in them).
 
     ``solve`` on two cubic-ish equations takes from half a minute to forever, so systems above
     :data:`SOLVE_BEZOUT` go to the numerical search instead."""
     x = set(unknowns)
     total = 1
     for e in equations:
-        trig = {a: sp.Dummy() for a in e.atoms(sp.sin, sp.cos, sp.tan) if a.free_symbols & x}
+        # sin(2θ + φ) is of degree 3 in the sines and cosines of θ and φ once expanded: an atom
+        # counts as a variable to the power of its argument's multiplicity in the unknowns
+        marker = sp.Dummy()
+        trig = {}
+        for a in e.atoms(sp.sin, sp.cos, sp.tan):
+            if not a.free_symbols & x:
+                continue
+            try:
+                argument = sp.Poly(a.args[0], *unknowns)
+            except sp.PolynomialError:
+                return 10**6
+            if argument.total_degree() > 1:
+                return 10**6
+            multiplicity = sum(abs(argument.coeff_monomial(u)) for u in unknowns)
+            if not multiplicity.is_Integer:
+                return 10**6
+            trig[a] = marker ** int(multiplicity)
         plain = sp.fraction(sp.together(e.xreplace(trig)))[0]  # the zeros of the numerator
-        generators = [*unknowns, *trig.values()]
+        generators = [*unknowns, *([marker] if trig else [])]
         try:
             degree = sp.Poly(plain, *generators).total_degree()
         except sp.PolynomialError:

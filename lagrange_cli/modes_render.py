@@ -241,8 +241,10 @@ def _modes_section(a: Analysis, style: str) -> Any:
         else:
             continue
         rows.append((_label(f"a{sub}", f"a_{{{k}}}", style), shape))
-    if a.eigenvalues:
-        rows.append(("s", ", ".join(_complex(z, style) for z in a.eigenvalues)))
+    if a.eigenvalues:  # one row each: a list of them would not break across lines
+        for k, z in enumerate(a.eigenvalues, 1):
+            sub = str(k).translate(_SUBSCRIPTS)
+            rows.append((_label(f"s{sub}", f"s_{{{k}}}", style), _complex(z, style)))
         notes.append("s: the eigenvalues of the linearization with C₀, δq ∝ exp(s t).")
     from .conserved import letters
 

@@ -143,7 +143,9 @@ def test_cli_width() -> None:
     path = str(Path(__file__).resolve().parent.parent / "systems" / "double_pendulum.yaml")
     runner = CliRunner()
     plain = runner.invoke(main, ["derive", path]).stdout  # not a terminal: one equation a line
-    assert "  θ̈₁ = (−m₂·l₁·θ̇₁²·sin(θ₁ − θ₂)·cos(θ₁ − θ₂) − m₂·l₂·θ̇₂²·sin(θ₁ − θ₂)" in plain
+    assert (
+        "  θ̈₁ = (−m₂·(l₁·θ̇₁²·sin(2·θ₁ − 2·θ₂) + 2·l₂·θ̇₂²·sin(θ₁ − θ₂) + g·sin(θ₁ − 2·θ₂))" in plain
+    )
     wrapped = runner.invoke(main, ["derive", path, "--width", "70"]).stdout.splitlines()
     assert "  L = (m₁ + m₂)·l₁²·θ̇₁²/2 + m₂·l₁·l₂·θ̇₁·θ̇₂·cos(θ₁ − θ₂) + m₂·l₂²·θ̇₂²/2" in wrapped
     assert "        + (m₁ + m₂)·g·l₁·cos(θ₁) + m₂·g·l₂·cos(θ₂)" in wrapped

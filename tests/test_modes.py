@@ -254,8 +254,6 @@ REFUSED = {"cartesian_pendulum", "rolling_disc_constrained", "kapitza_pendulum",
            # driven: explicit time in the kinetic energy, the field, the wind
            "shaken_frame_oscillator", "charge_in_changing_field",
            "drag_in_gusting_wind"}  # fmt: skip
-#: Examples whose equilibrium search does not finish in minutes (U_eff in three angles).
-UNFINISHED = {"foucault_pendulum"}
 
 
 def _run(*args: str) -> Any:
@@ -264,8 +262,6 @@ def _run(*args: str) -> Any:
 
 @pytest.mark.parametrize("path", SYSTEMS, ids=[p.stem for p in SYSTEMS])
 def test_every_example_in_every_format(path: Path) -> None:
-    if path.stem in UNFINISHED:
-        pytest.skip("the equilibrium search of this example does not finish in minutes")
     d = derive(load_system(path))
     try:
         a = analyse(d)
@@ -435,3 +431,21 @@ def test_polynomial_equilibria_are_found_numerically() -> None:
     unknown = QUARTIC.replace("{m: 1, k: 2, c: 0.5}", "[m, k, c]")
     b = analyse(derive(parse_system(unknown, "quartic.yaml")))
     assert b.equilibria == () and not b.searched
+
+
+def test_bezout_size_counts_the_multiplicity_of_trigonometric_arguments() -> None:
+    """sin(2θ + 2φ) is of degree 4 in sin θ, cos θ, sin φ, cos φ: ``solve`` must not be handed
+    such a system as if it were linear (the Foucault pendulum's equilibria took forever)."""
+    from lagrange_cli.modes import _bezout
+
+    theta, phi = sp.symbols("theta phi")
+    assert _bezout([sp.sin(theta) - 1], [theta]) == 1
+    assert _bezout([sp.sin(2 * theta + 2 * phi), sp.cos(phi)], [theta, phi]) == 4
+    assert _bezout([sp.sin(theta**2)], [theta]) == 10**6  # not a linear argument
+
+
+def test_modes_of_the_foucault_pendulum_finishes() -> None:
+    result = _run(str(ROOT / "systems" / "foucault_pendulum.yaml"), "--format", "json")
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["equilibria"]

@@ -286,6 +286,7 @@ class _Measure:
             self.raw_group()
         columns: list[float] = []
         row: list[float] = []
+        rows = 1
         end = self.i
         depth = 0
         cell_start = self.i
@@ -300,6 +301,7 @@ class _Measure:
                 row.append(width)
                 cell_start = end + 1
                 if token != "&":
+                    rows += token == "\\\\"
                     for k, w in enumerate(row):
                         if k < len(columns):
                             columns[k] = max(columns[k], w)
@@ -310,7 +312,9 @@ class _Measure:
                     break
             end += 1
         self.i = end
-        parentheses = 2 * 5.5 * scale if name != "matrix" else 0.0
+        # both delimiters, as pdflatex sets them around 1, 2, 3-4 and more rows (measured)
+        tall = (9.2, 14.8, 17.6, 17.6, 18.2)[min(rows, 5) - 1]
+        parentheses = tall * scale if name != "matrix" else 0.0
         return sum(columns) + 10.0 * scale * max(0, len(columns) - 1) + parentheses
 
 

@@ -28,7 +28,7 @@ import sympy as sp
 from .breaking import Breaker, Line
 from .document import Block, Document, Eq, Parameter, Prose
 from .escape import latex_escape
-from .math import Box, Context, Frac, Group, Prod, Style, Sum, Verbatim
+from .math import Box, Context, Frac, Group, Leaf, Prod, Style, Sum, Verbatim
 
 #: Text widths in points (10 pt Computer Modern): ``article`` at 10 pt, one column of
 #: ``twocolumn``, and a ``beamer`` frame (307 pt at 11 pt, so 279 pt of 10 pt type).
@@ -360,9 +360,23 @@ class LatexPrinter(Printer):
             denominator = style.flat(b.denominator)
             if style.width(style.flat(b)) <= room or style.width(denominator) < 0.3 * room:
                 return b
-            if denominator not in named:
-                named[denominator] = (self.fresh_name(len(named)), b.denominator)
-            return Frac(rename(b.numerator), Verbatim(named[denominator][0]))
+            return Frac(rename(b.numerator), name(b.denominator))
+
+        def name(d: Box) -> Box:
+            """``d`` with its long sums named: 2 (X) → 2 D and X² → D², one D for one X."""
+            if isinstance(d, Prod):
+                return Verbatim(" ".join(style.flat(name(f)) for f in d.factors))
+            power = d.expr if isinstance(d, Leaf) else None
+            if power is not None and power.is_Pow and power.base.is_Add and power.exp.is_Integer:
+                base = name(Group(style.box(power.base)))
+                return Verbatim(f"{style.flat(base)}^{{{power.exp}}}")
+            inner = d.inner if isinstance(d, Group) else d
+            text = style.flat(inner)
+            if not isinstance(inner, Sum) or style.width(text) < 0.3 * room:
+                return d
+            if text not in named:
+                named[text] = (self.fresh_name(len(named)), inner)
+            return Verbatim(named[text][0])
 
         if style.width(style.flat(box)) <= room:
             return box

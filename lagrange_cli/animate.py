@@ -33,8 +33,9 @@ TRIGSIMP_BUDGET = 120
 if TYPE_CHECKING:
     import sympy as sp
 
+    from .bodies import Body
     from .mechanics import Derivation
-    from .model import Body, System
+    from .model import System
 
 
 #: What ``lagrange animate`` says of a system given by ``kinetic`` alone (no bodies).

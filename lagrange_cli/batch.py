@@ -219,7 +219,7 @@ def work(
 ) -> Outcome:
     """Load, check, derive and render ``job`` (``derive=False``: only load it, for the index).
 
-    The checks are those of ``lagrange derive``: the dimensional check (issue 7) when the file
+    The checks are those of ``lagrange derive``: the dimensional check when the file
     declares units (or ``strict_units``); its warnings are kept in the outcome's meta.
     """
     from .document import document
@@ -310,7 +310,7 @@ def check_file(path: str, strict_units: bool = False) -> tuple[Diagnostic, ...]:
         system = load_system(path)
     except InputError as error:
         return error.diagnostics
-    diagnostics = list(check_dimensions(system, strict_units))  # issue 7
+    diagnostics = list(check_dimensions(system, strict_units))  # the dimensional check
     for run_check in SYSTEM_CHECKS:
         diagnostics.extend(run_check(system))
     return tuple(diagnostics)

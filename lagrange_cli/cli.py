@@ -341,7 +341,7 @@ def derive(
     """
     fmt = output_format(fmt, as_latex, standalone)
     line_width = output_width(width, fmt, output)
-    if form == "mass-matrix":  # issue 5: M q̈ = F instead of the solved accelerations
+    if form == "mass-matrix":  # the mass-matrix form: M q̈ = F instead of the solved accelerations
         if solve == "always":
             raise click.UsageError("--form mass-matrix contradicts --solve always")
         solve = "never"
@@ -349,7 +349,7 @@ def derive(
     from .mechanics import derive as derive_system
 
     system, where = load_file_or_example(file, example)
-    from .units import enforce_units  # the dimensional check (issue 7), when units are declared
+    from .units import enforce_units  # the dimensional check, when units are declared
 
     for diagnostic in enforce_units(system, strict_units):
         click.echo(str(diagnostic), err=True)

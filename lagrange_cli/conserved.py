@@ -265,7 +265,7 @@ def letters(text: str, d: Derivation) -> str:
 
 
 def derive_sections(d: Derivation, fmt: str, *, hamiltonian: bool = False) -> list[Any]:
-    """What issue 5 adds to ``lagrange derive``: the Hamiltonian (with ``--hamiltonian``) and
+    """What the analyses add to ``lagrange derive``: the Hamiltonian (with ``--hamiltonian``) and
     the conserved quantities (always), as :class:`render.Section` objects for ``fmt``."""
     out = []
     if hamiltonian:

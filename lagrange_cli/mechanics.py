@@ -126,7 +126,7 @@ def kinetic_energy(system: System) -> sp.Expr:
     total = system.kinetic
     for weight, component in _components(system):
         total += weight * s.dt(component) ** 2 / 2
-    total += rigid3d.rotational_energy(system)  # 3-D bodies: ½ ωᵀ I ω (issue 8)
+    total += rigid3d.rotational_energy(system)  # 3-D bodies: ½ ωᵀ I ω
     return total
 
 

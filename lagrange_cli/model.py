@@ -16,6 +16,7 @@ from pathlib import Path
 import sympy as sp
 
 from . import limits
+from .bodies import Body
 from .errors import Collector, InputError, Location
 from .expressions import expression_size, names_in, parse_expression, suggest, to_float
 from .schema import BodySpec, ParameterSpec, Spec, Text, validate
@@ -35,25 +36,11 @@ class Parameter:
     symbol: sp.Symbol
     value: float | None = None
     description: str = ""
-    unit: str = ""  # as written in the file ('' when none); issue 7
+    unit: str = ""  # as written in the file ('' when none)
 
     @property
     def name(self) -> str:
         return str(self.symbol.name)
-
-
-@dataclass(frozen=True)
-class Body:
-    """A point mass (``inertia`` is None), a planar rigid body, or a 3-D one (``rotation``)."""
-
-    name: str
-    mass: sp.Expr
-    position: tuple[sp.Expr, ...]
-    inertia: sp.Expr | None = None
-    angle: sp.Expr | None = None
-    rotation: sp.ImmutableMatrix | None = None  # 3-D: R(q, t), body axes as columns
-    inertia_tensor: sp.ImmutableMatrix | None = None  # 3-D: about the centre, in body axes
-    rotation_sequence: tuple[str, tuple[sp.Expr, ...]] | None = None  # 3-D: (ZXZ, angles)
 
 
 @dataclass(frozen=True)
@@ -80,7 +67,7 @@ class System:
     title: str = ""
     description: str = ""
     source: Source | None = field(default=None, compare=False)
-    #: name -> unit string for time, coordinates, velocities and parameters (issue 7)
+    #: name -> unit string for time, coordinates, velocities and parameters
     units: dict[str, str] = field(default_factory=dict, hash=False)
     #: where each part is written ("definition 'b'", "position of 'bob'", "potential",
     #: "constraint 1"), for messages about what grew too large in the derivation
@@ -475,7 +462,7 @@ class _Builder:
     def body3d(
         self, spec: BodySpec, label: str, mass: sp.Expr, position: tuple[sp.Expr, ...]
     ) -> Body | None:
-        """A 3-D rigid body: its rotation matrix and inertia tensor (issue 8)."""
+        """A 3-D rigid body: its rotation matrix and inertia tensor."""
         from . import rigid3d
 
         orientation = spec.orientation

@@ -1,6 +1,6 @@
 """Rigid bodies in three dimensions: rotation matrices, angular velocity, inertia, kinetic energy.
 
-Conventions (issue 8), the same as ``sympy.physics.mechanics``:
+Conventions, the same as ``sympy.physics.mechanics``:
 
 - A body's rotation matrix R maps body coordinates to fixed ones; its columns are the body axes
   written in the fixed frame. An Euler or Tait–Bryan ``sequence`` such as ``ZXZ`` with angles
@@ -19,15 +19,24 @@ from __future__ import annotations
 
 import functools
 import random
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import sympy as sp
 
+from .bodies import Body
 from .simplification import tidy
 from .symbols import State
 
-if TYPE_CHECKING:
-    from .model import Body, System
+
+class System(Protocol):
+    """What this module reads of a :class:`lagrange_cli.model.System`."""
+
+    @property
+    def rigid_bodies(self) -> tuple[Body, ...]: ...
+
+    @property
+    def state(self) -> State: ...
+
 
 #: The six proper Euler sequences, then the six Tait–Bryan ones.
 SEQUENCES: tuple[str, ...] = (

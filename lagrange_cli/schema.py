@@ -106,13 +106,13 @@ PARAMETER_KEYS: tuple[Key, ...] = (
     Key("unit", "unit", default="none", doc="unit, such as kg or m/s^2 (docs/units.md)"),
 )
 
-#: Keys of ``time`` in its mapping form, ``time: {name: t, unit: s}`` (issue 7).
+#: Keys of ``time`` in its mapping form, ``time: {name: t, unit: s}``.
 TIME_KEYS: tuple[Key, ...] = (
     Key("name", "name", required=True, doc="name of the time variable"),
     Key("unit", "unit", default="s", doc="unit of time"),
 )
 
-#: Keys of one coordinate in the mapping form, ``l: {unit: m}`` (issue 7).
+#: Keys of one coordinate in the mapping form, ``l: {unit: m}``.
 COORDINATE_KEYS: tuple[Key, ...] = (
     Key("unit", "unit", default="none", doc="unit of the coordinate, such as m or rad"),
     Key("description", "text", default="none", doc="what the coordinate is"),
@@ -152,7 +152,7 @@ ROTATION_SEQUENCES: tuple[str, ...] = (
     "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
 )  # fmt: skip
 
-#: Keys of a 3-D body's ``orientation`` (issue 8): {sequence, angles} or {matrix}.
+#: Keys of a 3-D body's ``orientation``: {sequence, angles} or {matrix}.
 ORIENTATION_KEYS: tuple[Key, ...] = (
     Key(
         "sequence",
@@ -242,7 +242,7 @@ class Spec:
     constraints: tuple[Text, ...] = ()
     velocity_constraints: tuple[Text, ...] = ()
     initial: tuple[tuple[Text, Text], ...] = ()
-    time_unit: Text | None = None  # issue 7: units
+    time_unit: Text | None = None  # units
     coordinate_units: tuple[tuple[Text, Text], ...] = ()
     coordinate_descriptions: tuple[tuple[Text, str], ...] = ()
 
@@ -402,7 +402,7 @@ class _Validator:
         return self.scalar(node, "the name of the time variable")
 
     def coordinate_mapping(self, node: yaml.MappingNode) -> tuple[Text, ...]:
-        """The mapping form ``l: {unit: m, description: ...}`` (issue 7)."""
+        """The mapping form ``l: {unit: m, description: ...}``."""
         names, units, descriptions = [], [], []
         for key_node, value in node.value:
             name = Text(key_node.value, key_node)
@@ -512,7 +512,7 @@ class _Validator:
             inertia = angle = None
             components: tuple[Text, ...] = ()
             orientation = None
-            if "inertia" in items and "orientation" in items:  # a 3-D body (issue 8)
+            if "inertia" in items and "orientation" in items:  # a 3-D body
                 if "angle" in items:
                     self.fail(
                         items["angle"],
@@ -572,7 +572,7 @@ class _Validator:
             return None
         return tuple(p for p in parts if p is not None)
 
-    # -- 3-D rigid bodies (issue 8) ----------------------------------------------------------
+    # -- 3-D rigid bodies ----------------------------------------------------------
     def inertia_components(self, node: yaml.Node) -> tuple[Text, ...]:
         if not isinstance(node, yaml.SequenceNode) or len(node.value) not in (3, 6):
             got = (

@@ -1,4 +1,4 @@
-"""The step-by-step transcript of a derivation (``lagrange derive FILE --steps``, issue 8).
+"""The step-by-step transcript of a derivation (``lagrange derive FILE --steps``).
 
 The steps follow the order of the blog post's MATLAB script: the coordinates and their
 velocities; the definitions; each body's position and velocity (and orientation and angular

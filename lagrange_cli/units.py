@@ -24,10 +24,10 @@ import ast
 import functools
 import re
 from collections import Counter
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import yaml
 
@@ -36,9 +36,22 @@ from .expressions import suggest
 from .symbols import alias_keywords, real_name
 
 if TYPE_CHECKING:
-    from .model import System
     from .schema import Spec, Text
     from .yamlsource import Source
+
+
+class System(Protocol):
+    """What the dimensional check reads of a :class:`lagrange_cli.model.System`."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def source(self) -> Source | None: ...
+
+    @property
+    def units(self) -> Mapping[str, str]: ...
+
 
 #: SI base dimensions, in the order they are printed.
 BASES = ("mass", "length", "time", "current", "temperature", "amount", "luminous_intensity")
@@ -524,7 +537,7 @@ def _order(d: Diagnostic) -> tuple[str, int, int, str]:
 
 
 class _Checker:
-    def __init__(self, spec: Spec, units: dict[str, str], strict: bool):
+    def __init__(self, spec: Spec, units: Mapping[str, str], strict: bool):
         self.spec = spec
         self.source = spec.source
         self.strict = strict
@@ -577,7 +590,7 @@ class _Checker:
                 self.expression(body.inertia, f"inertia of '{label}'", INERTIA)
             if body.angle is not None:
                 self.expression(body.angle, f"angle of '{label}'", DIMENSIONLESS)
-            # a 3-D body (issue 8): inertia tensor entries and orientation
+            # a 3-D body: inertia tensor entries and orientation
             for component in getattr(body, "inertia_components", ()):
                 self.expression(component, f"inertia of '{label}'", INERTIA)
             orientation = getattr(body, "orientation", None)

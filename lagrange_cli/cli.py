@@ -117,7 +117,10 @@ def timeout_option(function: F) -> F:
     def wrapper(*args: Any, timeout: float | None = None, **kwargs: Any) -> Any:
         from . import limits
 
-        with limits.time_limit(timeout), limits.memory_limit():
+        def where() -> str:
+            return _where(kwargs)
+
+        with limits.time_limit(timeout, where, EXIT_TIMEOUT), limits.memory_limit():
             return function(*args, **kwargs)
 
     option = click.option(

@@ -312,12 +312,17 @@ class TimedOut(BaseException):
 
 
 @contextlib.contextmanager
-def time_limit(seconds: float | None) -> Iterator[None]:
+def time_limit(
+    seconds: float | None, where: Callable[[], str] | None = None, status: int = 1
+) -> Iterator[None]:
     """Raise :class:`TimedOut` in the main thread once ``seconds`` have passed.
 
-    SIGALRM interrupts any Python code; if the process is stuck in one call that Python cannot
-    interrupt, ``faulthandler`` ends it :data:`HARD_TIMEOUT_GRACE` seconds later (exit status 1).
-    Without ``seconds``, outside the main thread or without ``setitimer``, no limit applies.
+    SIGALRM interrupts any Python code. If the main thread is stuck in one call that does not
+    return to Python, a watchdog thread writes the one-line message (``where()``: the file) and
+    ends the process with ``status`` one second later; where that call does not even release
+    the interpreter, ``faulthandler`` ends it :data:`HARD_TIMEOUT_GRACE` seconds later (exit
+    status 1). Without ``seconds``, outside the main thread or without ``setitimer``, no limit
+    applies.
     """
     del _failed_in[:], _failed_file[:]
     usable = (
@@ -335,13 +340,25 @@ def time_limit(seconds: float | None) -> Iterator[None]:
         assert seconds is not None
         raise TimedOut(seconds, current_phase())
 
+    def hard_stop() -> None:
+        assert seconds is not None
+        place = where() if where is not None else "lagrange"
+        line = f"{place}: error: {TimedOut(seconds, current_phase())}\n"
+        with contextlib.suppress(OSError):
+            os.write(2, line.encode("utf-8", "replace"))
+        os._exit(status)
+
     previous = signal.signal(signal.SIGALRM, on_alarm)
     devnull = open(os.devnull, "w")  # noqa: SIM115 - closed below
+    watchdog = threading.Timer(seconds + 1.0, hard_stop)
+    watchdog.daemon = True
     try:
         signal.setitimer(signal.ITIMER_REAL, seconds)
         faulthandler.dump_traceback_later(seconds + HARD_TIMEOUT_GRACE, exit=True, file=devnull)
+        watchdog.start()
         yield
     finally:
+        watchdog.cancel()
         signal.setitimer(signal.ITIMER_REAL, 0)
         faulthandler.cancel_dump_traceback_later()
         signal.signal(signal.SIGALRM, previous)

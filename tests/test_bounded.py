@@ -151,6 +151,10 @@ def slow_form(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
     """Make the expansion of the Lagrangian sleep (a test-only stand-in for a slow file)."""
     from lagrange_cli import mechanics
 
+    # warm up: the first command of a process imports SymPy's units while reading the file,
+    # which alone can take longer than the short timeouts below
+    warm = CliRunner().invoke(main, ["check", str(ROOT / "systems" / "simple_pendulum.yaml")])
+    assert warm.exit_code == 0, warm.output
     original = mechanics._form
 
     def sleepy(*args: object, **kwargs: object) -> object:
@@ -249,3 +253,32 @@ def test_the_memory_watchdog_stops_the_main_thread() -> None:
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline:
             time.sleep(0.01)
+
+
+def test_timeout_in_a_call_that_never_returns_to_python(tmp_path: Path) -> None:
+    """A stage stuck where the alarm cannot reach it (here: the alarm blocked, as inside a long
+    C call) is still stopped, by the watchdog thread, with the same one line and exit status."""
+    script = tmp_path / "stuck.py"
+    script.write_text(
+        "import signal, sys, time\n"
+        "from lagrange_cli import mechanics\n"
+        "from lagrange_cli.cli import main\n"
+        "def stuck(*args, **kwargs):\n"
+        "    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGALRM})\n"
+        "    time.sleep(30)\n"
+        "mechanics._form = stuck\n"
+        "sys.argv = ['lagrange', 'derive', sys.argv[1], '--timeout', '0.5', '-o', sys.argv[2]]\n"
+        "main()\n"
+    )
+    path = str(ROOT / "systems" / "simple_pendulum.yaml")
+    target = tmp_path / "out.txt"
+    result = subprocess.run(
+        [sys.executable, str(script), path, str(target)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=ROOT,
+    )
+    assert result.returncode == EXIT_TIMEOUT, result.stderr
+    assert result.stderr == f"{path}: error: timed out after 0.5 s while expanding the Lagrangian\n"
+    assert not target.exists()

@@ -138,13 +138,13 @@ def _grid_function(system: System, name: str, exprs: Sequence[sp.Expr]) -> str:
 
 
 # -- the cache ---------------------------------------------------------------------------------
-def library_key(derivation: Derivation, command: Sequence[str]) -> str:
-    """The content key of ``derivation``'s library built by ``command`` (see the module doc)."""
+def build_header(command: Sequence[str]) -> dict[str, Any]:
+    """What every key of a compiled library (or of a run recalled with it) depends on besides
+    the system: this tool's version and code, SymPy's version, the compiler and the platform."""
     from . import __version__
     from .cache import code_fingerprint, sympy_version
 
-    system = derivation.system
-    header = {
+    return {
         "entry": ENTRY_VERSION,
         "lagrange": __version__,
         "code": code_fingerprint(),
@@ -152,6 +152,14 @@ def library_key(derivation: Derivation, command: Sequence[str]) -> str:
         "compiler": list(command),
         "flags": list(FLAGS),
         "platform": [sys.platform, platform.machine()],
+    }
+
+
+def library_key(derivation: Derivation, command: Sequence[str]) -> str:
+    """The content key of ``derivation``'s library built by ``command`` (see the module doc)."""
+    system = derivation.system
+    header = {
+        **build_header(command),
         "name": system.name,
         "form": "explicit" if derivation.accelerations is not None else "solve",
         "solve_status": derivation.solve_status,

@@ -41,22 +41,11 @@ _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 
 def run_key(text: str, stem: str, solve: str, command: Sequence[str]) -> str:
     """The key of a run of the file with ``text`` at a path with ``stem`` under ``--solve``."""
-    import platform
-    import sys
-
-    from . import __version__
-    from .cache import code_fingerprint, sympy_version
-    from .compiled import ENTRY_VERSION, FLAGS
+    from .compiled import build_header
 
     header = {
         "record": RECORD_VERSION,
-        "entry": ENTRY_VERSION,
-        "lagrange": __version__,
-        "code": code_fingerprint(),
-        "sympy": sympy_version(),
-        "compiler": list(command),
-        "flags": list(FLAGS),
-        "platform": [sys.platform, platform.machine()],
+        **build_header(command),
         "stem": stem,
         "solve": solve,
     }

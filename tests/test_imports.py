@@ -51,3 +51,17 @@ def test_model_rigid3d_and_units_form_no_cycle() -> None:
     graph = _graph()
     for module in ("rigid3d", "units", "bodies", "schema", "expressions", "symbols"):
         assert not _reaches(graph, module, "model"), f"{module} imports model (a cycle)"
+
+
+def test_every_subpackage_is_installed() -> None:
+    """pyproject.toml lists the packages by name: a new subpackage missing there imports from a
+    checkout but not from an installed wheel (``No module named 'lagrange_cli.layout'``)."""
+    import tomllib
+
+    config = tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text(encoding="utf-8"))
+    listed = set(config["tool"]["setuptools"]["packages"])
+    found = {
+        ".".join(("lagrange_cli", *p.parent.relative_to(PACKAGE).parts))
+        for p in PACKAGE.rglob("__init__.py")
+    }
+    assert found <= listed, sorted(found - listed)

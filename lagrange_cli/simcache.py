@@ -239,16 +239,22 @@ def _number(text: str) -> float | None:
     return value if math.isfinite(value) else None
 
 
+def _assignment(item: str) -> tuple[str, float] | None:
+    """``NAME=NUMBER`` of ``--set``/``--initial`` as (name, value), None for anything else."""
+    name, sep, text = item.partition("=")
+    value = _number(text)
+    return (name.strip(), value) if sep and value is not None else None
+
+
 def _parameters(record: dict[str, Any], assignments: Sequence[str]) -> dict[str, float] | None:
     """The values ``resolve_parameters`` would give, or None where it would say anything."""
     known = {str(p["name"]): p for p in record["parameters"]}
     values = {name: float(p["value"]) for name, p in known.items() if p["value"] is not None}
     for item in assignments:
-        name, sep, text = item.partition("=")
-        name = name.strip()
-        value = _number(text)
-        if not sep or name not in known or value is None:
+        pair = _assignment(item)
+        if pair is None or pair[0] not in known:
             return None
+        name, value = pair
         if known[name]["positive"] and value <= 0:
             return None
         values[name] = value
@@ -262,12 +268,10 @@ def _initial(record: dict[str, Any], overrides: Sequence[str]) -> list[float] | 
     names = [str(n) for n in record["names"]]
     values = {str(k): float(v) for k, v in record["initial"].items()}
     for item in overrides:
-        name, sep, text = item.partition("=")
-        name = name.strip()
-        value = _number(text)
-        if not sep or name not in names or value is None:
+        pair = _assignment(item)
+        if pair is None or pair[0] not in names:
             return None
-        values[name] = value
+        values[pair[0]] = pair[1]
     if any(q not in values for q in record["coordinates"]):
         return None
     return [values.get(name, 0.0) for name in names]

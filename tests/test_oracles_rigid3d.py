@@ -26,6 +26,7 @@ import sympy as sp
 
 from lagrange_cli import rigid3d
 from lagrange_cli.bodies import Body
+from lagrange_cli.simplification import tidy
 from lagrange_cli.symbols import State
 
 pytestmark = pytest.mark.core
@@ -34,6 +35,8 @@ X = sp.Symbol("x", real=True)
 L = sp.Symbol("L", positive=True)
 ELL = sp.Symbol("l", positive=True)  # a distance
 ORIGIN = (sp.S.Zero, sp.S.Zero, sp.S.Zero)
+EULER = State.make("t", ["phi", "theta", "psi"])  # Goldstein's φ, θ, ψ
+I1, I3, M = sp.symbols("I1 I3 M", positive=True)
 
 
 def diag3(entry: sp.Expr) -> sp.Matrix:
@@ -54,6 +57,72 @@ def agree(a: sp.Expr, b: sp.Expr) -> bool:
         if value(a, point) != pytest.approx(value(b, point), rel=1e-12, abs=1e-12):
             return False
     return True
+
+
+# -- the textbook forms of ``short`` --------------------------------------------------------------
+def test_short_uses_sin2_plus_cos2_in_the_direction_that_shortens() -> None:
+    (x, th, psi), (pd, td, _) = EULER.q, EULER.qd
+    s, c = sp.sin(x), sp.cos(x)
+    # M − M cos²x = M sin²x and M − M sin²x = M cos²x
+    assert rigid3d.short(M - M * c**2) == M * s**2
+    assert rigid3d.short(M - M * s**2) == M * c**2
+    # sin³x + sin x cos²x = sin x (sin²x + cos²x); (sin²x + cos²x)² = 1
+    assert rigid3d.short(s**3 + s * c**2) == s
+    assert rigid3d.short(s**4 + 2 * s**2 * c**2 + c**4) == 1
+    # the squares of ω₁, ω₂ of Goldstein (4.87), ψ drops out; M l²/2 comes out as a factor
+    w1 = pd * sp.sin(th) * sp.sin(psi) + td * sp.cos(psi)
+    w2 = pd * sp.sin(th) * sp.cos(psi) - td * sp.sin(psi)
+    assert rigid3d.short(M * ELL**2 * (w1**2 + w2**2) / 2) == (
+        M * ELL**2 * (pd**2 * sp.sin(th) ** 2 + td**2) / 2
+    )
+    # a number or a symbol is returned as it is
+    assert rigid3d.short(sp.Rational(3, 2)) == sp.Rational(3, 2)
+    assert rigid3d.short(M) == M
+
+
+def test_short_rewrites_one_angle_at_a_time_and_any_power() -> None:
+    # The rewrite must find an angle that appears only in a sine, or only in a cosine, and
+    # use sin²ψ + cos²ψ = 1 on any power: sⁿ = (1 − c²)^(n//2) s^(n%2).
+    (_, th, psi), (pd, _, _) = EULER.q, EULER.qd
+    x = EULER.q[0]
+    k = ELL * pd**2 * sp.sin(th) ** 2  # a factor the rewrite leaves alone
+    s, c = sp.sin(psi), sp.cos(psi)
+    assert rigid3d.short(k * (1 - s**2)) == k * c**2  # ψ only in a sine
+    assert rigid3d.short(ELL * pd**2 * sp.cos(th) ** 2 * (1 - c**2)) == (
+        ELL * pd**2 * sp.cos(th) ** 2 * s**2
+    )  # ψ only in a cosine
+    # s³ − s = s (s² − 1) = −s c²
+    assert rigid3d.short(k * s**3 - k * s) == -k * s * c**2
+    # (1 − cos²x)² = sin⁴x
+    assert rigid3d.short(M * (1 - sp.cos(x) ** 2) ** 2) == M * sp.sin(x) ** 4
+    # cos³x − cos x = −cos x sin²x is no shorter: the expression is kept as written
+    assert rigid3d.short(M * sp.cos(x) ** 3 - M * sp.cos(x)) == M * sp.cos(x) ** 3 - M * sp.cos(x)
+
+
+def test_short_pulls_out_constant_factors_and_keeps_powers_whole() -> None:
+    x = EULER.q[0]
+    (_, th, psi), (pd, _, _) = EULER.q, EULER.qd
+    # M cos⁴x − M = M (cos⁴x − 1): the positive constant M comes out
+    assert rigid3d.short(M * sp.cos(x) ** 4 - M) == M * (sp.cos(x) ** 4 - 1)
+    # a power whose exponent is a sum (a mass growing as a^(k t + 1)) is not split into
+    # a · a^(k t) while sin²ψ + cos²ψ = 1 is used
+    a, k = sp.symbols("a k", positive=True)
+    t = EULER.time
+    grown = M * a ** (k * t + 1) * pd**2 * sp.sin(th) ** 2
+    assert rigid3d.short(grown * (1 - sp.cos(psi) ** 2)) == grown * sp.sin(psi) ** 2
+
+
+def test_short_leaves_expressions_past_its_budget_to_tidy(monkeypatch: pytest.MonkeyPatch) -> None:
+    # tidy writes sin²ψ sin²θ with double angles; the Pythagorean form keeps the squares.
+    (_, th, psi), (pd, _, _) = EULER.q, EULER.qd
+    expr = M * pd**2 * sp.sin(th) ** 2 * (1 - sp.cos(psi) ** 2)
+    pythagorean = M * pd**2 * sp.sin(th) ** 2 * sp.sin(psi) ** 2
+    assert tidy(expr) != pythagorean
+    size = sp.count_ops(expr)
+    monkeypatch.setattr(rigid3d, "SHORT_BUDGET", size)  # the budget is inclusive
+    assert rigid3d.short(expr) == pythagorean
+    monkeypatch.setattr(rigid3d, "SHORT_BUDGET", size - 1)
+    assert rigid3d.short(expr) == tidy(expr)
 
 
 # -- the orthonormality check ---------------------------------------------------------------------
@@ -145,10 +214,6 @@ def test_planar_compound_pendulum_kinetic_energy() -> None:
     assert rigid3d.body_kinetic_energy(bob, st) == m * d**2 * thd**2 / 2
 
 
-EULER = State.make("t", ["phi", "theta", "psi"])
-I1, I3, M = sp.symbols("I1 I3 M", positive=True)
-
-
 def test_symmetric_top_rotational_energy_in_textbook_form() -> None:
     # Goldstein (4.87): ω = (φ̇ sin θ sin ψ + θ̇ cos ψ, φ̇ sin θ cos ψ − θ̇ sin ψ, φ̇ cos θ + ψ̇),
     # so ω₁² + ω₂² = φ̇² sin²θ + θ̇² (the ψ terms cancel by sin²ψ + cos²ψ = 1) and
@@ -188,24 +253,3 @@ def test_products_of_inertia_enter_as_omega_transpose_i_omega() -> None:
     assert rigid3d.body_angular_velocity(body, st) == tuple(w)
     T = rigid3d.rotational_kinetic_energy(body, st)
     assert agree(T, (w.T * I_full * w)[0] / 2)
-
-
-# -- the textbook forms of ``short`` --------------------------------------------------------------
-def test_short_uses_sin2_plus_cos2_in_the_direction_that_shortens() -> None:
-    (x, th, psi), (pd, td, _) = EULER.q, EULER.qd
-    s, c = sp.sin(x), sp.cos(x)
-    # M − M cos²x = M sin²x and M − M sin²x = M cos²x
-    assert rigid3d.short(M - M * c**2) == M * s**2
-    assert rigid3d.short(M - M * s**2) == M * c**2
-    # sin³x + sin x cos²x = sin x (sin²x + cos²x); (sin²x + cos²x)² = 1
-    assert rigid3d.short(s**3 + s * c**2) == s
-    assert rigid3d.short(s**4 + 2 * s**2 * c**2 + c**4) == 1
-    # the squares of ω₁, ω₂ of Goldstein (4.87), ψ drops out; M l²/2 comes out as a factor
-    w1 = pd * sp.sin(th) * sp.sin(psi) + td * sp.cos(psi)
-    w2 = pd * sp.sin(th) * sp.cos(psi) - td * sp.sin(psi)
-    assert rigid3d.short(M * ELL**2 * (w1**2 + w2**2) / 2) == (
-        M * ELL**2 * (pd**2 * sp.sin(th) ** 2 + td**2) / 2
-    )
-    # a number or a symbol is returned as it is
-    assert rigid3d.short(sp.Rational(3, 2)) == sp.Rational(3, 2)
-    assert rigid3d.short(M) == M

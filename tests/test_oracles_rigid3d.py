@@ -75,8 +75,10 @@ def test_short_uses_sin2_plus_cos2_in_the_direction_that_shortens() -> None:
     assert rigid3d.short(M * ELL**2 * (w1**2 + w2**2) / 2) == (
         M * ELL**2 * (pd**2 * sp.sin(th) ** 2 + td**2) / 2
     )
-    # a number or a symbol is returned as it is
+    # a number or a symbol is returned as it is, even a product that could be expanded
     assert rigid3d.short(sp.Rational(3, 2)) == sp.Rational(3, 2)
+    root2 = sp.sqrt(2) * (1 + sp.sqrt(2))
+    assert rigid3d.short(root2) == root2
     assert rigid3d.short(M) == M
 
 

@@ -521,6 +521,9 @@ def test_a_quantity_with_a_dimension_needs_a_number_as_its_exponent() -> None:
     assert potential_diagnostics("k*l^2*x^(x/l)") == [
         "s.yaml:4:21: error: exponent 'x/l' of a quantity with dimension length must be a number"
     ]
+    assert potential_diagnostics("k*l^2*x^(2*x/l)") == [
+        "s.yaml:4:21: error: exponent '2*x/l' of a quantity with dimension length must be a number"
+    ]
     assert potential_diagnostics("k*l^2*(x/l)^x") == [
         "s.yaml:4:24: error: exponent 'x' has dimension length; an exponent must be dimensionless"
     ]
@@ -629,8 +632,9 @@ def test_terms_of_unknown_dimension_are_not_compared() -> None:
     parameters: {m: {value: 1, unit: kg}, F: {value: 1, unit: N}, n: 2}
     definitions:
       h: n + n
+      v: diff(y, t, 1)*atan2(x, y)*atan2(y, x)*sqrt(y^2)
     kinetic: m*(x_dot^2 + y_dot^2)/2
-    potential: F*x*h + F*h + F*y
+    potential: F*x*h + F*h + F*y + F*(x + y)*n + n*(x + y)*F + F*v
     forces: {y: F + m}
     """
     warnings = [
@@ -639,11 +643,11 @@ def test_terms_of_unknown_dimension_are_not_compared() -> None:
         "s.yaml:2:63: warning: parameter 'n' has no unit (give 'unit: ...', or 'unit: 1' if it"
         " is dimensionless); terms with it are not checked",
     ]
-    # h = n + n and y have no dimension: F*h and F*y are not compared; the force on y has no
-    # expected dimension, but its terms must still agree
+    # h = n + n, y and v (made of y) have no dimension: the terms with them are not compared;
+    # the force on y has no expected dimension, but its terms must still agree
     assert diagnostics_of(text) == [
         *warnings,
-        "s.yaml:7:17: error: term 'm' of force on 'y' has dimension mass; the other terms have"
+        "s.yaml:8:17: error: term 'm' of force on 'y' has dimension mass; the other terms have"
         " force (mass*length/time^2); missing a factor of length/time^2 (acceleration)?",
     ]
     assert diagnostics_of(text.replace("F + m", "F + F*y")) == warnings

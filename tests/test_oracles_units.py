@@ -198,6 +198,7 @@ def test_si_units_and_prefixes(text: str, dimension: Dimension, factor: float) -
         ("ms^-2", Dimension.of(time=-2), 1e6),
         ("1/ms", Dimension.of(time=-1), 1e3),
         ("kN*m/rad", ENERGY, 1e3),
+        ("N*mm", ENERGY, 1e-3),
         ("(km/h)^2", VELOCITY**2, (1000 / 3600) ** 2),
         ("kg*m**2/s**2", ENERGY, 1.0),
         ("N·m", ENERGY, 1.0),
@@ -391,6 +392,23 @@ def test_the_time_has_the_dimension_of_time_under_its_own_name() -> None:
     ]
 
 
+def test_the_time_is_a_time_even_in_a_file_without_units() -> None:
+    # --strict-units on a file that declares no unit: only the time, pi and numbers are
+    # known, and the sum tau + 1 adds a time to a number
+    text = """\
+    time: tau
+    coordinates: [x]
+    parameters: [m, k]
+    kinetic: m*x_dot^2/2
+    potential: k*x^2*(tau + 1)
+    """
+    terms = [d for d in diagnostics_of(text, strict=True) if "term '" in d]
+    assert terms == [
+        "s.yaml:5:25: error: term '1' of the sum 'tau + 1' has dimension dimensionless; the"
+        " other terms have time; missing a factor of time?"
+    ]
+
+
 def test_a_velocity_constraint_is_homogeneous() -> None:
     text = """\
     coordinates: {x: {unit: m}, y: {unit: m}}
@@ -561,6 +579,10 @@ def test_a_sum_with_nothing_to_learn_from_follows_its_majority_then_its_first_te
         "s.yaml:4:17: error: term 'm' of the sum 'x + m' has dimension mass; the other terms have"
         " length"
     ]
+    assert potential_diagnostics("(x + l)*(x + m)*k") == [
+        "s.yaml:4:27: error: term 'm' of the sum 'x + m' has dimension mass; the other terms have"
+        " length"
+    ]
     text = BASE.replace("kinetic:", "definitions:\n  h: DEFINITION\nkinetic:")
     text = text.replace("POTENTIAL", "h*g*x")
     # a tie: the first term sets the dimension, and the definition carries it (h*g*x is then
@@ -675,7 +697,7 @@ def test_a_coordinate_without_a_unit_is_suggested_rad_where_it_is_an_angle() -> 
     definitions:
       u: 2*a
       w: u
-      z: l*cos(w)
+      z: x*cos(w)
     particles:
       bob: {mass: m, position: [x + l*sin(c), z]}
     rigid_bodies:
@@ -686,7 +708,7 @@ def test_a_coordinate_without_a_unit_is_suggested_rad_where_it_is_an_angle() -> 
     forces: {x: F*sin(q)}
     """
     # a is an angle through the definitions w = u = 2a, r as the body's angle; the others
-    # stand in a sine or a cosine; x is used as a length only
+    # stand in a sine or a cosine; x is used as a length only (z = x cos(w) is no angle)
     assert suggested_units(text) == {
         "a": "rad",
         "c": "rad",
@@ -701,9 +723,10 @@ def test_a_coordinate_without_a_unit_is_suggested_rad_where_it_is_an_angle() -> 
 
 def test_orientation_angles_and_constraints_hold_angles_too() -> None:
     text = """\
-    coordinates: [a, b, c, x]
+    coordinates: [a, b, c, r, x]
     parameters: {m: {value: 1, unit: kg}, J: {value: 1, unit: kg*m^2}, l: {value: 1, unit: m}}
     rigid_bodies:
+      rod: {mass: m, inertia: J, angle: r, position: [x, 0]}
       top:
         mass: m
         position: [x, 0, l]
@@ -711,7 +734,7 @@ def test_orientation_angles_and_constraints_hold_angles_too() -> None:
         orientation: {sequence: ZXZ, angles: [a, b, 0]}
     constraints: [x - l*sin(c)]
     """
-    assert suggested_units(text) == {"a": "rad", "b": "rad", "c": "rad", "x": "m"}
+    assert suggested_units(text) == {"a": "rad", "b": "rad", "c": "rad", "r": "rad", "x": "m"}
 
 
 def test_diagnostics_come_in_the_order_of_the_file() -> None:

@@ -580,7 +580,7 @@ def test_a_sum_with_nothing_to_learn_from_follows_its_majority_then_its_first_te
         " length"
     ]
     assert potential_diagnostics("(x + l)*(x + m)*k") == [
-        "s.yaml:4:27: error: term 'm' of the sum 'x + m' has dimension mass; the other terms have"
+        "s.yaml:4:25: error: term 'm' of the sum 'x + m' has dimension mass; the other terms have"
         " length"
     ]
     text = BASE.replace("kinetic:", "definitions:\n  h: DEFINITION\nkinetic:")

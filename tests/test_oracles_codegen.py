@@ -103,6 +103,16 @@ particles: {p: {mass: m, position: [x + z]}}
 initial: {x: 0, z: 0}
 """
 
+# The same constraint twice: the augmented matrix is singular, with no coordinate to blame.
+TWICE = """\
+name: twice
+coordinates: [x, y]
+parameters: {m: {value: 1}}
+particles: {p: {mass: m, position: [x, y]}}
+constraints: [x - y, 2*x - 2*y]
+initial: {x: 0, y: 0}
+"""
+
 
 @functools.cache
 def derivation(text: str, solve: str = "auto") -> Derivation:
@@ -527,3 +537,10 @@ def test_a_singular_mass_matrix_has_no_right_hand_side() -> None:
         build_program(in_memory, "c")
     (diagnostic,) = excinfo.value.diagnostics
     assert (diagnostic.location.file, diagnostic.message) == ("<string>", message)
+    # without a null space to name, the message ends at "integrate"
+    twice = derivation(TWICE)
+    assert twice.solve_status == "singular"
+    with pytest.raises(InputError) as excinfo:
+        build_program(twice, "js")
+    (diagnostic,) = excinfo.value.diagnostics
+    assert diagnostic.message == message.split(" (its null space")[0]

@@ -112,13 +112,19 @@ potential: x**2/2
 initial: {x: 0}
 """
 
-# A bob and two 3-D bodies turning together about the vertical at φ̇ = 1 (no forces: φ = t).
+# A bob and three 3-D bodies turning together about the vertical at φ̇ = 1 (no forces: φ = t).
 # The arm is tilted by the fixed angle α about its own x axis: R = R_z(φ) R_x(α) R_z(0);
-# the hub sits at the origin.
+# the hub sits at the origin, the pin at 1e-9 from it.
 ROTOR = """\
 name: rotor
 coordinates: [phi]
-parameters: {m: {value: 1}, a: {value: 0.5}, h: {value: 0.8}, alpha: {value: 0.3}, I: {value: 0.2}}
+parameters:
+  m: {value: 1}
+  a: {value: 0.5}
+  h: {value: 0.8}
+  alpha: {value: 0.3}
+  I: {value: 0.2}
+  e: {value: 1.0e-9}
 particles:
   bob: {mass: m, position: [a*cos(phi), a*sin(phi), -a]}
 rigid_bodies:
@@ -130,6 +136,11 @@ rigid_bodies:
   hub:
     mass: m
     position: [0, 0, 0]
+    orientation: {sequence: ZXZ, angles: [phi, 0, 0]}
+    inertia: [I, I, I]
+  pin:
+    mass: m
+    position: [e, 0, 0]
     orientation: {sequence: ZXZ, angles: [phi, 0, 0]}
     inertia: [I, I, I]
 initial: {phi: 0, phi_dot: 1}
@@ -430,8 +441,8 @@ def test_body_axes_of_a_turning_arm_by_hand() -> None:
     a, h, alpha = 0.5, 0.8, 0.3
     result = simulate(model_of(ROTOR), [0.0, 1.0], 2 * math.pi, math.pi / 4)  # 9 samples
     np.testing.assert_allclose(result.y[:, 0], result.t, rtol=0, atol=1e-12)  # φ = t
-    arm, hub = body_axes(result, count=5)  # the bob, a particle, has no axes
-    assert (arm.name, hub.name) == ("arm", "hub")
+    arm, hub, pin = body_axes(result, count=5)  # the bob, a particle, has no axes
+    assert (arm.name, hub.name, pin.name) == ("arm", "hub", "pin")
     assert arm.samples.tolist() == [0, 2, 4, 6, 8]  # 5 evenly spread of 0 … 8
     for k, index in enumerate(arm.samples):
         phi = result.t[index]
@@ -446,8 +457,10 @@ def test_body_axes_of_a_turning_arm_by_hand() -> None:
     # the hub stays at the origin: no size to scale by, unit length
     np.testing.assert_array_equal(hub.centre, np.zeros((9, 3)))
     assert hub.length == 1.0
+    # and so has a body that stays within 1e-9 of it
+    assert pin.length == 1.0
     # the default is three samples: the first, the middle and the last
-    assert [f.samples.tolist() for f in body_axes(result)] == [[0, 4, 8], [0, 4, 8]]
+    assert [f.samples.tolist() for f in body_axes(result)] == [[0, 4, 8]] * 3
 
 
 def test_oblique_projection_of_the_unit_vectors() -> None:

@@ -25,6 +25,7 @@ import functools
 import math
 import warnings
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -120,8 +121,8 @@ name: rotor
 coordinates: [phi]
 parameters:
   m: {value: 1}
-  a: {value: 0.5}
-  h: {value: 0.8}
+  a: {value: 0.4}
+  h: {value: 0.6}
   alpha: {value: 0.3}
   I: {value: 0.2}
   e: {value: 1.0e-9}
@@ -395,12 +396,22 @@ def compiled(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 @pytest.mark.usefixtures("compiled")
-def test_compiled_dop853_takes_scipys_steps_and_other_methods_use_scipy() -> None:
+def test_compiled_dop853_takes_scipys_steps_and_other_methods_use_scipy(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     def rhs(t: float, y: list[float]) -> list[float]:
         return [y[1], -4.0 * y[0]]
 
     model = model_of(OSCILLATOR, backend="c")
     assert model.backend == "c"
+    integrate = model.library.integrate
+    calls: list[str] = []
+
+    def spy(*args: Any) -> Any:
+        calls.append(method)
+        return integrate(*args)
+
+    monkeypatch.setattr(model.library, "integrate", spy)
     for method, rtol, atol in [("DOP853", 1e-11, 1e-12), ("RK23", 1e-6, 1e-9)]:
         result = simulate(model, [0.5, 0.0], 3.0, 0.1, method=method, rtol=rtol, atol=atol)
         expected = solve_ivp(
@@ -409,6 +420,7 @@ def test_compiled_dop853_takes_scipys_steps_and_other_methods_use_scipy() -> Non
         assert result.steps == len(expected.t) - 1
         assert result.evaluations == expected.nfev
         np.testing.assert_allclose(result.y, expected.sol(result.t).T, rtol=0, atol=1e-13)
+    assert calls == ["DOP853"]  # DOP853 ran in C; RK23 is SciPy's, on the C right-hand side
     result = simulate(model, [0.5, 0.0], 3.0, 0.1)
     np.testing.assert_allclose(result.y[:, 0], 0.5 * np.cos(2 * result.t), rtol=0, atol=1e-10)
 
@@ -438,7 +450,7 @@ def rx(a: float) -> np.ndarray:
 
 
 def test_body_axes_of_a_turning_arm_by_hand() -> None:
-    a, h, alpha = 0.5, 0.8, 0.3
+    a, h, alpha = 0.4, 0.6, 0.3
     result = simulate(model_of(ROTOR), [0.0, 1.0], 2 * math.pi, math.pi / 4)  # 9 samples
     np.testing.assert_allclose(result.y[:, 0], result.t, rtol=0, atol=1e-12)  # φ = t
     arm, hub, pin = body_axes(result, count=5)  # the bob, a particle, has no axes
@@ -450,10 +462,10 @@ def test_body_axes_of_a_turning_arm_by_hand() -> None:
         np.testing.assert_allclose(hub.rotation[k], rz(phi), rtol=0, atol=1e-12)
     expected_centre = np.column_stack([a * np.cos(result.t), a * np.sin(result.t), np.full(9, h)])
     np.testing.assert_allclose(arm.centre, expected_centre, rtol=0, atol=1e-12)
-    # drawn at half the larger of the farthest reach √(a² + h²) = 0.943 and the widest
-    # extent along an axis, 2a = 1 (x and y run from −a to a): 0.5
+    # drawn at half the larger of the farthest reach √(a² + h²) = 0.721 and the widest
+    # extent along an axis, 2a = 0.8 (x and y run from −a to a): 0.4
     assert math.hypot(a, h) < 2 * a
-    assert arm.length == pytest.approx(0.5, abs=1e-12)
+    assert arm.length == pytest.approx(0.4, abs=1e-12)
     # the hub stays at the origin: no size to scale by, unit length
     np.testing.assert_array_equal(hub.centre, np.zeros((9, 3)))
     assert hub.length == 1.0

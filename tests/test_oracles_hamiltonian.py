@@ -58,6 +58,12 @@ potential: x**2/2
 forces: {x: 1}
 """
 
+#: An inertia that grows with the coordinate, T = x x'²/4 (M = x/2).
+GROWING = """
+coordinates: [x]
+kinetic: x*x_dot**2/4
+"""
+
 #: A full mass matrix of unit determinant, M = [[2, 1], [1, 1]].
 UNIT_DETERMINANT = """
 coordinates: [x, y]
@@ -120,6 +126,15 @@ EXP_THREE = """
 coordinates: [x, y, z]
 parameters: [m]
 kinetic: m*exp(x_dot) + m*exp(y_dot) + m*exp(z_dot)
+"""
+
+
+#: A Lagrangian exponential in the velocity whose momentum m exp(x') P(x) has a polynomial P of
+#: 50 terms: past the size below which p = ∂L/∂q̇ is handed to ``solve``.
+BIG_MOMENTUM = f"""
+coordinates: [x]
+parameters: [{", ".join(f"a{k}" for k in range(1, 51))}]
+kinetic: exp(x_dot)*(1 + {" + ".join(f"a{k}*x**{k}" for k in range(1, 51))})
 """
 
 
@@ -240,6 +255,14 @@ def test_hamiltons_equations_are_the_derivatives_of_H() -> None:
         assert_all_same(h.momentum_rates, dH_dq, text)
 
 
+def test_an_inertia_that_depends_on_the_coordinate() -> None:
+    # T = x x'²/4: p = x x'/2, x' = 2p/x, H = p x' − T = 2p²/x − p²/x = p²/x,
+    # ṗ = −∂H/∂x = p²/x² (the ∂(1/M)/∂x term of −∂H/∂q).
+    d = derived(GROWING)
+    s = N(d)
+    assert_transform(hamiltonian(d), s.p_x**2 / s.x, [2 * s.p_x / s.x], [s.p_x**2 / s.x**2])
+
+
 def test_unit_oscillator_pushed_by_a_unit_force() -> None:
     # L = x'²/2 − x²/2 (M = 1), Q = 1: p = x', H = p²/2 + x²/2, x' = p, ṗ = −x + 1.
     d = derived(UNIT_OSCILLATOR)
@@ -340,6 +363,14 @@ def test_a_lagrangian_not_quadratic_in_three_velocities_is_not_solved() -> None:
     assert "not quadratic" in h.note
     expected = [s.m * sp.exp(v) for v in (s.x_dot, s.y_dot, s.z_dot)]
     assert_all_same(h.momentum_expressions, expected, "p")
+
+
+def test_a_momentum_past_the_size_budget_is_not_solved() -> None:
+    # p = m exp(x') P(x) could be solved (x' = log(p/P)), but p has more than 200 nodes.
+    h = hamiltonian(derived(BIG_MOMENTUM))
+    assert h.hamiltonian is None and h.velocities is None
+    assert "not quadratic" in h.note
+    assert ops(h.momentum_expressions[0]) > 200
 
 
 # -- size limits --------------------------------------------------------------------------------

@@ -4,7 +4,7 @@ Each system below is small enough to invert on paper: p = ∂L/∂q̇ is solved 
 is written out, and Hamilton's equations q̇ = ∂H/∂p, ṗ = −∂H/∂q − ∂R/∂q̇ + Q + Σ λ ∂f/∂q are
 derived in the comment above each test (Goldstein §8.1; the minimal-coupling and full-mass-matrix
 cases are in ``test_core_oracles.py``). The cases here are the ones those leave out: a diagonal
-mass matrix that depends on the coordinates (polar coordinates), unit entries and unit
+mass matrix that depends on the coordinates (polar coordinates, T = x x'²/4), unit entries and unit
 determinants (M = 1, det M = 1, a force of exactly 1, a constraint row of ±1), a full singular
 mass matrix, non-conservative terms on a Lagrangian that is not quadratic in the velocities, the
 size limits of the transform, and how the section of ``derive --hamiltonian`` names, orders and

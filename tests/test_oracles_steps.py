@@ -742,6 +742,14 @@ def test_render_json_is_the_derivations_json_with_the_steps_added() -> None:
     assert data["steps"] == json.loads(json.dumps(steps_json(transcript(d))))
 
 
+def test_no_section_may_take_the_steps_key() -> None:
+    taken = Section("Other", json={"steps": []})
+    with pytest.raises(
+        ValueError, match=r"^section 'Steps' would overwrite JSON keys \['steps'\]$"
+    ):
+        render_steps(derivation("pendulum"), "json", sections=(taken,))
+
+
 # -- the printed forms ----------------------------------------------------------------------------
 #: The pendulum's transcript in text, each row the hand derivation above in the printer's order
 #: (numbers and parameters first, then coordinates, velocities; accelerations leading).
@@ -793,6 +801,16 @@ def test_text_knows_the_coordinates_and_the_time() -> None:
     assert "  r_mass = (a·cos(w·τ) + x)" in lines
     assert "  ∂R/∂ẋ = c·ẋ" in lines
     assert "  Q_x = F₀·cos(W·τ)" in lines
+
+
+def test_text_prints_the_own_acceleration_first() -> None:
+    # the coupled masses, the equation for y: m (ẍ + 2ÿ) + k y, read with ÿ first
+    text = render_steps(derivation("coupled", "never"), "text").splitlines()
+    start = text.index("6. Euler–Lagrange equation for y")
+    assert text[start + 4 : start + 6] == [
+        "  d/dt ∂L/∂ẏ − ∂L/∂y = 2·m·ÿ + m·ẍ + k·y",
+        "  2·m·ÿ + m·ẍ + k·y = 0",
+    ]
 
 
 def test_text_notes_follow_their_step() -> None:

@@ -461,6 +461,7 @@ def test_parameters_and_denominators_are_pulled_out() -> None:
     # coordinates stay in an energy (k x² + g x³), come out of a quotient with pull_state
     assert r.expr(r.poly(x**2 * c + x**3 * g)) == c * x**2 + g * x**3
     assert r.expr(r.poly(x**2 * c + x**3 * g), pull_state=True) == x**2 * (c + g * x)
+    assert r.layout(r.poly(x**2 * c + x**3 * g)) == c * x**2 + g * x**3
     # the common sine comes out too, with pull_state only
     p = r.poly(x * sp.sin(t1) + a * sp.sin(t1))
     assert r.expr(p, pull_state=True) == (a + x) * sp.sin(t1)
@@ -475,6 +476,8 @@ def test_terms_are_collected_on_the_state() -> None:
     # the same parameter polynomial under two state parts, up to sign
     assert r.expr(r.poly(a * x + b * x + a * y + b * y)) == (a + b) * (x + y)
     assert r.expr(r.poly(a * x + b * x - a * y - b * y)) == (a + b) * (x - y)
+    # a (x − y) − b (x − y): the two state parts share a − b, up to sign
+    assert r.expr(r.poly(a * x - b * x - a * y + b * y)) == (a - b) * (x - y)
     # two different ones
     e = r.expr(r.poly(a * x + b * x + 2 * a * y))
     assert e == x * (a + b) + 2 * a * y

@@ -337,6 +337,9 @@ def test_rationals_and_symbols() -> None:
     assert r.poly(sp.Integer(5)) == {(UNIT, ONE): 5}
     assert type(r.poly(sp.Integer(5))[(UNIT, ONE)]) is int
     assert r.poly(sp.Integer(0)) == {}
+    # an unevaluated zeroth power is 1, of a monomial or of a sum
+    assert r.poly(sp.Pow(x, 0, evaluate=False)) == {(UNIT, ONE): 1}
+    assert r.poly(sp.Pow(x + a, 0, evaluate=False)) == {(UNIT, ONE): 1}
     assert r.poly(x) == r.symbol(x) == {(((r.atom(x), 1),), ONE): 1}
     # the memo returns the same value for the same expression
     assert r.poly(x * y + 1) == r.poly(x * y + 1)

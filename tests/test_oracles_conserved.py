@@ -765,15 +765,15 @@ def test_coordinate_names_are_written_as_letters() -> None:
 def test_derive_adds_the_hamiltonian_only_when_asked() -> None:
     d = derived(POLAR)
     s = N(d)
-    (only,) = derive_sections(d, "text")
-    assert only == section(conserved_quantities(d), d, "text")
-    first, second = derive_sections(d, "latex", hamiltonian=True)
-    assert second == section(conserved_quantities(d), d, "latex")
+    (only,) = derive_sections(d, "latex")
+    assert only == section(conserved_quantities(d), d, "latex")
+    first, second = derive_sections(d, "text", hamiltonian=True)
+    assert second == section(conserved_quantities(d), d, "text")
     assert first.title == "Hamiltonian"
     rows: dict[str, sp.Expr] = {lhs: rhs for lhs, rhs, *_ in first.rows}
-    assert set(rows) >= {"p_{r}", "p_{\\phi}", "H"}
+    assert set(rows) >= {"p_r", "p_φ", "H"}  # the names of the text format
     # H = p_r²/(2m) + p_φ²/(2 m r²) + k r²/2, in the momenta of the section's own symbols
     p_phi, p_r = sorted(rows["H"].free_symbols - set(s.table.values()), key=str)
     reference = p_phi**2 / (2 * s.m * s.r**2) + p_r**2 / (2 * s.m) + s.k * s.r**2 / 2
     assert same(rows["H"], reference)
-    assert same(rows["p_{\\phi}"], s.m * s.r**2 * s.phi_dot)
+    assert same(rows["p_φ"], s.m * s.r**2 * s.phi_dot)

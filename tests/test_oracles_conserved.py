@@ -590,7 +590,7 @@ def test_energy_function_of_a_turning_tube_is_not_the_total_energy() -> None:
     reference = s.m * (s.r_dot**2 - s.omega**2 * s.r**2) / 2
     assert same(h.expression, reference)
     assert not same(h.expression, d.kinetic + d.potential)
-    assert h.equals_total_energy is False
+    assert h.kind == "energy" and h.equals_total_energy is False
     assert h.reason == PLAIN + NOT_QUADRATIC
     assert conserved_along(*rate(d, h.expression, L))
     # shown reduced: no longer than the form written here

@@ -111,7 +111,7 @@ def time_grid(t_end: float, dt: float) -> Any:
     count = t_end / dt
     if count > 10_000_000:
         raise InputError(Location("--dt"), f"{count:.0f} samples are too many: raise --dt")
-    steps = round(count)
+    steps = max(round(count), 1)  # an end time far below dt is still one step
     if abs(steps - count) < 1e-9 * max(count, 1):
         return np.linspace(0.0, t_end, steps + 1)
     grid = np.arange(0.0, t_end, dt)

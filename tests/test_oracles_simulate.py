@@ -202,6 +202,12 @@ def test_time_grid_rounds_a_nearly_whole_count_of_steps(
     np.testing.assert_allclose(np.diff(grid)[:-1], dt, rtol=1e-6)
 
 
+def test_time_grid_ends_at_t_end_when_it_is_far_below_dt() -> None:
+    # t_end / dt = 1e-10 rounds to zero steps: the grid is still the two points 0 and t_end
+    grid = time_grid(1e-12, 0.01)
+    assert list(grid) == [0.0, 1e-12]
+
+
 def test_time_grid_takes_up_to_ten_million_steps() -> None:
     grid = time_grid(10_000_000.0, 1.0)
     assert len(grid) == 10_000_001 and grid[-1] == 10_000_000.0

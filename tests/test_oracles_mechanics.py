@@ -1,0 +1,250 @@
+"""Oracles for the parts of ``mechanics`` the core subset leaves open.
+
+Checked here, each against a reference worked out by hand in the comment above it:
+
+- the note on a singular system names the null space of [[M, −Aᵀ], [A, 0]] (found by hand for
+  a coordinate without inertia, two dependent coordinates, and two repeated constraints);
+- whether a velocity constraint a·q̇ + b = 0 is integrable, by Frobenius' ω∧dω = 0 (exact
+  differentials are integrable; x dy + dt and the Chaplygin sled's blade are not);
+- ``--solve auto`` counts velocity-constraint rows as sparse (four free coordinates and one
+  velocity constraint are solved, by hand, with Cramer's rule);
+- where a "too large" error points: the file location of the expression being expanded.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+import sympy as sp
+
+from lagrange_cli import limits
+from lagrange_cli.errors import InputError, Location
+from lagrange_cli.mechanics import Derivation, derive, location_of
+from lagrange_cli.model import System, parse_system
+
+pytestmark = pytest.mark.core
+
+SINGULAR_HEAD = (
+    "the mass matrix is singular: the accelerations are not determined by these equations ("
+)
+FREE_CAUSES = "a coordinate without inertia, or dependent coordinates)"
+CONSTRAINED_CAUSES = (
+    "a coordinate without inertia, dependent coordinates, or constraints that repeat one another)"
+)
+
+
+def system(text: str) -> System:
+    return parse_system(text, "s.yaml")
+
+
+def derived(text: str, solve: str = "auto") -> Derivation:
+    return derive(system(text), solve=solve)
+
+
+def singular_note(d: Derivation) -> str:
+    assert d.solve_status == "singular"
+    notes = [n for n in d.notes if n.startswith("the mass matrix is singular")]
+    assert len(notes) == 1, d.notes
+    return notes[0]
+
+
+# -- the null space named by the singular note ------------------------------------------------
+
+
+def test_a_coordinate_without_inertia_is_named_alone() -> None:
+    # T = ½ m ẋ²: M = diag(m, 0), whose null space is spanned by (0, 1), i.e. by y alone
+    d = derived(
+        "coordinates: [x, y]\nparameters: [m, k]\n"
+        "particles: {p: {mass: m, position: [x]}}\npotential: k*(x - y)**2/2\n"
+    )
+    assert singular_note(d) == (
+        SINGULAR_HEAD + FREE_CAUSES + "; its null space is spanned by the coordinate y"
+    )
+
+
+def test_dependent_coordinates_are_named_together() -> None:
+    # T = ½ m ((ẋ + ẏ)² + ż²): M = m [[1, 1, 0], [1, 1, 0], [0, 0, 1]], null vector (1, −1, 0)
+    d = derived(
+        "coordinates: [x, y, z]\nparameters: [m]\nparticles: {p: {mass: m, position: [x + y, z]}}\n"
+    )
+    assert singular_note(d) == (
+        SINGULAR_HEAD + FREE_CAUSES + "; its null space is spanned by the coordinates x, y"
+    )
+
+
+def test_a_constrained_system_with_a_coordinate_without_inertia_names_it() -> None:
+    # M = diag(m, m, 0), A = [1, −1, 0]. [[M, −Aᵀ], [A, 0]] (v, μ) = 0: v = (a, a, c) from
+    # A v = 0, then m a − μ = 0 and m a + μ = 0, so a = μ = 0: the null space is (0, 0, 1, 0), z
+    d = derived(
+        "coordinates: [x, y, z]\nparameters: [m, k]\n"
+        "particles: {p: {mass: m, position: [x, y]}}\npotential: k*z**2/2\n"
+        "constraints: [x - y]\n"
+    )
+    assert singular_note(d) == (
+        SINGULAR_HEAD + CONSTRAINED_CAUSES + "; its null space is spanned by the coordinate z"
+    )
+
+
+def test_repeated_constraints_are_reported_as_not_independent() -> None:
+    # M = m I, A = [[s, −c], [s, −c]] (a slope written twice): A v = 0 gives v ∥ (c, s), then
+    # m v = Aᵀμ = (μ1 + μ2) (s, −c) ⟂ v, so v = 0 and μ1 = −μ2: the null space (0, 0, 1, −1)
+    # lies on the multipliers alone
+    d = derived(
+        "coordinates: [x, y]\nparameters: [m, g, alpha]\n"
+        "particles: {p: {mass: m, position: [x, y]}}\npotential: m*g*y\n"
+        "constraints:\n  - x*sin(alpha) - y*cos(alpha)\n  - x*sin(alpha) - y*cos(alpha)\n"
+    )
+    assert singular_note(d) == (
+        SINGULAR_HEAD + CONSTRAINED_CAUSES + "; the constraints are not independent"
+    )
+
+
+# -- integrable velocity constraints ---------------------------------------------------------
+
+INTEGRABLE_NOTE = (
+    "velocity constraint 1 is integrable (a holonomic constraint in disguise): it could be"
+    " written as a constraint on the coordinates"
+)
+
+
+def velocity_constrained(coordinates: str, constraint: str) -> Derivation:
+    names = [c.strip() for c in coordinates.split(",")]
+    position = ", ".join(names)
+    return derived(
+        f"coordinates: [{coordinates}]\nparameters: [m, v]\n"
+        f"particles: {{p: {{mass: m, position: [{position}]}}}}\n"
+        f"velocity_constraints: ['{constraint}']\n",
+        solve="never",
+    )
+
+
+@pytest.mark.parametrize(
+    ("coordinates", "constraint"),
+    [
+        ("x", "x_dot - v"),  # ẋ = v: x − v t = const (one coordinate and t)
+        ("x, y", "x_dot + y_dot"),  # d(x + y)/dt = 0
+        ("x, y", "y*x_dot + x*y_dot - v"),  # d(x y − v t)/dt = 0
+        ("x, y, z", "y*z*x_dot + x*z*y_dot + x*y*z_dot"),  # d(x y z)/dt = 0
+    ],
+)
+def test_an_exact_velocity_constraint_is_integrable(coordinates: str, constraint: str) -> None:
+    assert INTEGRABLE_NOTE in velocity_constrained(coordinates, constraint).notes
+
+
+@pytest.mark.parametrize(
+    ("coordinates", "constraint"),
+    [
+        # ω = x dy + dt: dω = dx∧dy, ω∧dω = dt∧dx∧dy ≠ 0
+        ("x, y", "x*y_dot + 1"),
+        # ω = −sin θ dx + cos θ dy: dω = −cos θ dθ∧dx − sin θ dθ∧dy, and
+        # ω∧dω = (sin²θ + cos²θ) dx∧dy∧dθ ≠ 0 (the knife edge of the Chaplygin sled)
+        ("x, y, theta", "-x_dot*sin(theta) + y_dot*cos(theta)"),
+    ],
+)
+def test_a_non_integrable_velocity_constraint_is_not_flagged(
+    coordinates: str, constraint: str
+) -> None:
+    d = velocity_constrained(coordinates, constraint)
+    assert not any("integrable" in note for note in d.notes)
+
+
+# -- solving with velocity constraints under --solve auto -------------------------------------
+
+
+def test_four_coordinates_and_one_velocity_constraint_are_solved_automatically() -> None:
+    # 5 unknowns (4 q̈, 1 λ), one of them a velocity row: within the automatic limit.
+    # m a'' = −k a + λ, m b'' = −k b − λ, a'' = b'' (ȧ = ḃ): 2 m a'' = −k (a + b);
+    # c and d are free oscillators
+    d = derived(
+        "coordinates: [a, b, c, d]\nparameters: [m, k]\n"
+        "particles: {p: {mass: m, position: [a, b]}, q: {mass: m, position: [c, d]}}\n"
+        "potential: k*(a**2 + b**2 + c**2 + d**2)/2\n"
+        "velocity_constraints: [a_dot - b_dot]\n"
+    )
+    assert d.accelerations is not None, d.notes
+    ours = {q.name: e for q, e in d.accelerations.items()}
+    symbol = {x.name: x for e in ours.values() for x in e.free_symbols}
+    m, k, a, b, c, d_ = (symbol[x] for x in ("m", "k", "a", "b", "c", "d"))
+    ref = {"a": -k * (a + b) / (2 * m), "b": -k * (a + b) / (2 * m)}
+    ref |= {"c": -k * c / m, "d": -k * d_ / m}
+    assert set(ours) == set(ref)
+    for name, e in ref.items():
+        assert sp.simplify(ours[name] - e) == 0, (name, ours[name])
+
+
+# -- where a "too large" error points -------------------------------------------------------
+
+BIG = "(x + y + 1)**6"  # 28 terms, past the lowered limit of 20
+
+
+def too_large(text: str, monkeypatch: pytest.MonkeyPatch) -> tuple[System, Location, str]:
+    monkeypatch.setattr(limits, "MAX_TERMS", 20)
+    s = system(text)
+    with pytest.raises(InputError) as caught:
+        derive(s, solve="never")
+    (diagnostic,) = caught.value.diagnostics
+    return s, diagnostic.location, diagnostic.message
+
+
+HEAD = "coordinates: [x, y]\nparameters: [m, k]\n"
+PARTICLE = "particles: {p: {mass: m, position: [x, y]}}\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "what"),
+    [
+        (HEAD + PARTICLE + f"potential: k*{BIG}\n", "potential"),
+        (HEAD + PARTICLE + f"kinetic: m*{BIG}*x_dot**2\n", "kinetic energy"),
+        (HEAD + f"particles: {{p: {{mass: m, position: ['{BIG}', y]}}}}\n", "position of 'p'"),
+        (HEAD + PARTICLE + f"dissipation: k*{BIG}*x_dot**2\n", "dissipation"),
+        (HEAD + PARTICLE + f"forces: {{y: 'k*{BIG}'}}\n", "force on 'y'"),
+        (HEAD + PARTICLE + f"definitions: {{b: '{BIG}'}}\npotential: k*b\n", "definition 'b'"),
+    ],
+)
+def test_a_too_large_expression_is_reported_where_it_is_written(
+    text: str, what: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    s, location, message = too_large(text, monkeypatch)
+    assert location == s.locations[what]
+    assert location.line > 0
+    assert message.startswith(f"{what} expands to more than 20 terms: too large to derive")
+
+
+def test_location_of_falls_back_to_the_file_or_the_system_name() -> None:
+    s = system(HEAD + PARTICLE + "potential: k*x**2\n")
+    assert location_of(s, "potential") == s.locations["potential"]
+    assert location_of(s, None) == Location("s.yaml")
+    assert location_of(s, "the Lagrangian") == Location("s.yaml")  # no place in the file
+    unnamed = dataclasses.replace(s, source=None, name="spring")
+    assert location_of(unnamed, None) == Location("spring")
+
+
+def test_the_size_before_the_layout_is_charged_to_the_layout_budget(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # the estimated size of every shown expression counts against MAX_LAYOUT (the laid out
+    # one against MAX_SHOWN): a layout budget of 2 nodes refuses T = m ẋ²/2 already
+    monkeypatch.setattr(limits, "MAX_LAYOUT", 2)
+    with pytest.raises(InputError) as caught:
+        derive(system(HEAD + PARTICLE + "potential: k*x**2/2\n"), simplify=False)
+    assert "more than 2 tree nodes to print" in str(caught.value)
+
+
+# -- the sympy.physics.mechanics form ---------------------------------------------------------
+
+
+def test_to_sympy_writes_the_oscillator_in_dynamicsymbols() -> None:
+    # m ẍ = −k x, with x a function x(t) of sympy's mechanics time
+    from sympy.physics.mechanics import dynamicsymbols
+
+    d = derived(
+        "coordinates: [x]\nparameters: [m, k]\n" + "kinetic: m*x_dot**2/2\npotential: k*x**2/2\n"
+    )
+    form = d.to_sympy()
+    x = dynamicsymbols("x")
+    assert form.q == (x,)
+    ((acceleration, value),) = form.accelerations.items()
+    symbol = {s.name: s for s in value.free_symbols}
+    assert acceleration == x  # keyed by the coordinate: the value is its ẍ
+    assert sp.simplify(value + symbol["k"] * x / symbol["m"]) == 0

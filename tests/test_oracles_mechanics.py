@@ -248,3 +248,21 @@ def test_to_sympy_writes_the_oscillator_in_dynamicsymbols() -> None:
     symbol = {s.name: s for s in value.free_symbols}
     assert acceleration == x  # keyed by the coordinate: the value is its ẍ
     assert sp.simplify(value + symbol["k"] * x / symbol["m"]) == 0
+
+
+def test_a_sum_too_large_on_no_single_line_is_reported_on_the_file(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # 21 components x**a, a = 2..22, each of one term: M = m Σ a² x^(2a−2) has 21 distinct
+    # terms, and so has T = ½ M ẋ², formed once all components are in
+    monkeypatch.setattr(limits, "MAX_TERMS", 20)
+    particles = "".join(
+        f"  p{i}: {{mass: m, position: [x**{3 * i + 2}, x**{3 * i + 3}, x**{3 * i + 4}]}}\n"
+        for i in range(7)
+    )
+    s = system("coordinates: [x]\nparameters: [m]\nparticles:\n" + particles)
+    with pytest.raises(InputError) as caught:
+        derive(s, solve="never")
+    (diagnostic,) = caught.value.diagnostics
+    assert diagnostic.location == Location("s.yaml")
+    assert diagnostic.message.startswith("the Lagrangian expands to more than 20 terms")

@@ -266,3 +266,15 @@ def test_a_sum_too_large_on_no_single_line_is_reported_on_the_file(
     (diagnostic,) = caught.value.diagnostics
     assert diagnostic.location == Location("s.yaml")
     assert diagnostic.message.startswith("the Lagrangian expands to more than 20 terms")
+
+
+def test_a_null_space_that_cannot_be_sampled_is_not_blamed_on_the_constraints() -> None:
+    # M = diag(m √(x − 2), m, 0): z has no inertia, but √(x − 2) is not real at the sample
+    # point (0.4 < x < 1.3), so no null space is read: the note claims neither z nor the
+    # constraints
+    d = derived(
+        "coordinates: [x, y, z]\nparameters: [m, k]\n"
+        "kinetic: m*sqrt(x - 2)*x_dot**2/2 + m*y_dot**2/2\npotential: k*z**2/2\n"
+        "constraints: [x - y]\n"
+    )
+    assert singular_note(d) == SINGULAR_HEAD + CONSTRAINED_CAUSES

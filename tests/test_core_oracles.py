@@ -15,11 +15,11 @@ force, Cramer's rule on 2×2 systems); none comes from the code under test.
 from __future__ import annotations
 
 import dataclasses
-import random
 from fractions import Fraction
 
 import pytest
 import sympy as sp
+from oracles import N, sample
 
 from lagrange_cli import rigid3d, trigpoly
 from lagrange_cli.conserved import conserved_quantities
@@ -199,37 +199,13 @@ def derived(text: str, solve: str = "auto", simplify: bool = True) -> Derivation
     return _CACHE[key]
 
 
-class N:
-    """Symbols by name, as the derivation has them (assumptions included)."""
-
-    def __init__(self, d: Derivation):
-        st = d.state
-        self.table = {st.time.name: st.time}
-        for sym in (*st.q, *st.qd, *st.qdd, *d.multipliers):
-            self.table[sym.name] = sym
-        for p in d.system.parameters:
-            self.table[p.name] = p.symbol
-
-    def __getattr__(self, name: str) -> sp.Symbol:
-        return self.__dict__["table"][name]
-
-
-def _value(symbol: sp.Symbol, k: int) -> sp.Float:
-    """A reproducible value for ``symbol`` at point ``k`` (positive where the symbol is)."""
-    rng = random.Random(f"{symbol.name}/{k}")
-    v = rng.uniform(0.35, 1.65)
-    if not symbol.is_positive and rng.random() < 0.5:
-        v = -v
-    return sp.Float(v, 25)
-
-
 def same(ours: sp.Expr, ref: sp.Expr) -> bool:
     """``ours`` equals ``ref``: their values agree to 1e-15 at three points of all symbols
     (cheaper than a proof, and a wrong sign or factor is never that close)."""
     a, b = sp.sympify(ours), sp.sympify(ref)
     symbols = a.free_symbols | b.free_symbols
     for k in range(3):
-        point = {s: _value(s, k) for s in symbols}
+        point = {s: sample(s, k) for s in symbols}
         u, v = complex(a.xreplace(point).evalf(25)), complex(b.xreplace(point).evalf(25))
         if not abs(u - v) <= 1e-15 * max(1.0, abs(u), abs(v)):  # NaN or ∞ is never equal
             return False

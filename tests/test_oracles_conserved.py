@@ -23,6 +23,7 @@ from collections.abc import Sequence
 
 import pytest
 import sympy as sp
+from oracles import N
 
 from lagrange_cli import conserved
 from lagrange_cli.conserved import conserved_quantities, derive_sections, letters, section
@@ -39,21 +40,6 @@ def derived(text: str) -> Derivation:
     if text not in _CACHE:
         _CACHE[text] = derive(parse_system(text, "<conserved>"))
     return _CACHE[text]
-
-
-class N:
-    """The derivation's symbols by name (assumptions included)."""
-
-    def __init__(self, d: Derivation):
-        st = d.state
-        self.table = {st.time.name: st.time}
-        for sym in (*st.q, *st.qd):
-            self.table[sym.name] = sym
-        for p in d.system.parameters:
-            self.table[p.name] = p.symbol
-
-    def __getattr__(self, name: str) -> sp.Symbol:
-        return self.__dict__["table"][name]
 
 
 def _number(name: str, k: int) -> sp.Float:

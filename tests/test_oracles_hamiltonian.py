@@ -16,10 +16,9 @@ Comparisons are by value at three fixed points of all symbols, as in ``test_core
 
 from __future__ import annotations
 
-import random
-
 import pytest
 import sympy as sp
+from oracles import N, sample
 
 from lagrange_cli import hamiltonian as hmod
 from lagrange_cli import limits
@@ -159,38 +158,12 @@ def derived(text: str) -> Derivation:
     return _CACHE[text]
 
 
-class N:
-    """Symbols by name as the derivation has them (assumptions included), momenta too."""
-
-    def __init__(self, d: Derivation):
-        st = d.state
-        self.table = {st.time.name: st.time}
-        for sym in (*st.q, *st.qd, *d.multipliers):
-            self.table[sym.name] = sym
-        for q in st.q:
-            self.table[f"p_{q.name}"] = momentum_symbol(q)
-        for p in d.system.parameters:
-            self.table[p.name] = p.symbol
-
-    def __getattr__(self, name: str) -> sp.Symbol:
-        return self.__dict__["table"][name]
-
-
-def _value(symbol: sp.Symbol, k: int) -> sp.Float:
-    """A reproducible value for ``symbol`` at point ``k`` (positive where the symbol is)."""
-    rng = random.Random(f"{symbol.name}/{k}")
-    v = rng.uniform(0.35, 1.65)
-    if not symbol.is_positive and rng.random() < 0.5:
-        v = -v
-    return sp.Float(v, 25)
-
-
 def same(ours: object, ref: object) -> bool:
     """Equal values to 1e-15 at three points of all symbols (momenta positive or not)."""
     a, b = sp.sympify(ours), sp.sympify(ref)
     symbols = a.free_symbols | b.free_symbols
     for k in range(3):
-        point = {s: _value(s, k) for s in symbols}
+        point = {s: sample(s, k) for s in symbols}
         u, v = complex(a.xreplace(point).evalf(25)), complex(b.xreplace(point).evalf(25))
         if not abs(u - v) <= 1e-15 * max(1.0, abs(u), abs(v)):
             return False
@@ -219,7 +192,7 @@ def assert_transform(
 
 def test_momenta_are_real_symbols_named_after_their_coordinates() -> None:
     d = derived(POLAR)
-    s = N(d)
+    s = N(d, momenta=True)
     assert momentum_symbol(s.phi) == sp.Symbol("p_phi", real=True)
     assert momentum_symbol(s.r).is_real is True
     assert hamiltonian(d).momenta == (sp.Symbol("p_r", real=True), sp.Symbol("p_phi", real=True))
@@ -230,7 +203,7 @@ def test_polar_coordinates_give_the_centrifugal_term() -> None:
     # H = p_r²/2m + p_φ²/(2 m r²) + k r²/2, so r' = p_r/m, φ' = p_φ/(m r²),
     # ṗ_r = −∂H/∂r = p_φ²/(m r³) − k r, ṗ_φ = 0 (φ is cyclic).
     d = derived(POLAR)
-    s = N(d)
+    s = N(d, momenta=True)
     m, r = s.m, s.r
     h = hamiltonian(d)
     assert_all_same(h.momentum_expressions, [m * s.r_dot, m * r**2 * s.phi_dot], "p")
@@ -259,14 +232,14 @@ def test_an_inertia_that_depends_on_the_coordinate() -> None:
     # T = x x'²/4: p = x x'/2, x' = 2p/x, H = p x' − T = 2p²/x − p²/x = p²/x,
     # ṗ = −∂H/∂x = p²/x² (the ∂(1/M)/∂x term of −∂H/∂q).
     d = derived(GROWING)
-    s = N(d)
+    s = N(d, momenta=True)
     assert_transform(hamiltonian(d), s.p_x**2 / s.x, [2 * s.p_x / s.x], [s.p_x**2 / s.x**2])
 
 
 def test_unit_oscillator_pushed_by_a_unit_force() -> None:
     # L = x'²/2 − x²/2 (M = 1), Q = 1: p = x', H = p²/2 + x²/2, x' = p, ṗ = −x + 1.
     d = derived(UNIT_OSCILLATOR)
-    s = N(d)
+    s = N(d, momenta=True)
     assert_transform(hamiltonian(d), s.p_x**2 / 2 + s.x**2 / 2, [s.p_x], [1 - s.x])
 
 
@@ -275,7 +248,7 @@ def test_full_mass_matrix_of_unit_determinant() -> None:
     # x' = p_x − p_y, y' = 2 p_y − p_x, H = (p_x² − 2 p_x p_y + 2 p_y²)/2 + k x²/2,
     # ṗ_x = −k x, ṗ_y = 0.
     d = derived(UNIT_DETERMINANT)
-    s = N(d)
+    s = N(d, momenta=True)
     px, py = s.p_x, s.p_y
     h = hamiltonian(d)
     assert_all_same(h.momentum_expressions, [2 * s.x_dot + s.y_dot, s.x_dot + s.y_dot], "p")
@@ -290,7 +263,7 @@ def test_full_mass_matrix_of_unit_determinant() -> None:
 def test_full_singular_mass_matrix_has_no_hamiltonian_but_keeps_the_momenta() -> None:
     # p_x = p_y = m (x' + y'): the momenta cannot give x' and y' apart.
     d = derived(FULL_SINGULAR)
-    s = N(d)
+    s = N(d, momenta=True)
     h = hamiltonian(d)
     assert h.hamiltonian is None and h.velocities is None and h.momentum_rates is None
     assert "singular" in h.note
@@ -304,7 +277,7 @@ def test_a_rigid_link_adds_its_multiplier_with_unit_coefficients() -> None:
     # f = x − y − l, ∂f/∂(x, y) = (1, −1): H = p_x²/2m₁ + p_y²/2m₂ + k x²/2,
     # ṗ_x = −k x + λ, ṗ_y = −λ.
     d = derived(LINKED)
-    s = N(d)
+    s = N(d, momenta=True)
     lam = s.lambda_1
     assert_transform(
         hamiltonian(d),
@@ -317,7 +290,7 @@ def test_a_rigid_link_adds_its_multiplier_with_unit_coefficients() -> None:
 def test_a_velocity_constraint_adds_its_multiplier_to_p_dot() -> None:
     # g = x' − w y, ∂g/∂q̇ = (1, 0): H = (p_x² + p_y²)/2m, ṗ_x = λ, ṗ_y = 0.
     d = derived(TIED)
-    s = N(d)
+    s = N(d, momenta=True)
     assert_transform(
         hamiltonian(d),
         (s.p_x**2 + s.p_y**2) / (2 * s.m),
@@ -330,7 +303,7 @@ def test_damping_on_a_lagrangian_not_quadratic_in_the_velocity() -> None:
     # L = m exp(x') − k x²/2: p = m exp(x'), x' = log(p/m), H = p log(p/m) − p + k x²/2;
     # R = b x'²/2 adds −∂R/∂x' = −b x' = −b log(p/m) to ṗ = −k x.
     d = derived(EXP_DAMPED)
-    s = N(d)
+    s = N(d, momenta=True)
     v = sp.log(s.p_x / s.m)
     assert_transform(
         hamiltonian(d),
@@ -344,7 +317,7 @@ def test_a_lagrangian_not_quadratic_in_two_velocities_is_solved() -> None:
     # p_x = m exp(x'), p_y = m exp(y'): x' = log(p_x/m), y' = log(p_y/m),
     # H = Σ (p log(p/m) − p) + k (x − y)²/2, ṗ_x = −k (x − y) = −ṗ_y.
     d = derived(EXP_TWO)
-    s = N(d)
+    s = N(d, momenta=True)
     vx, vy = sp.log(s.p_x / s.m), sp.log(s.p_y / s.m)
     assert_transform(
         hamiltonian(d),
@@ -357,7 +330,7 @@ def test_a_lagrangian_not_quadratic_in_two_velocities_is_solved() -> None:
 def test_a_lagrangian_not_quadratic_in_three_velocities_is_not_solved() -> None:
     # solve is tried on one or two coordinates only; the momenta are still given.
     d = derived(EXP_THREE)
-    s = N(d)
+    s = N(d, momenta=True)
     h = hamiltonian(d)
     assert h.hamiltonian is None and h.velocities is None
     assert "not quadratic" in h.note
@@ -413,7 +386,7 @@ def test_a_system_too_large_to_analyse_still_has_its_momenta(
 ) -> None:
     # Past the analysis budget only p = ∂L/∂q̇ is given: p_r = m r', p_φ = m r² φ'.
     d = derived(POLAR)
-    s = N(d)
+    s = N(d, momenta=True)
     monkeypatch.setattr(limits, "MAX_ANALYSED", 0)
     h = hamiltonian(d)
     assert h.hamiltonian is None and h.velocities is None and h.momentum_rates is None
@@ -495,7 +468,7 @@ def test_section_rows_are_the_momenta_H_and_hamiltons_equations() -> None:
     # TIED: p = m q̇, H = (p_x² + p_y²)/2m, q̇ = p/m, ṗ_x = λ, ṗ_y = 0, and the constraint
     # x' − w y = 0 written with x' = p_x/m.
     d = derived(TIED)
-    s = N(d)
+    s = N(d, momenta=True)
     h = hamiltonian(d)
     values = [
         s.m * s.x_dot,
@@ -541,7 +514,7 @@ def test_section_notes_name_the_equations_and_the_velocity_constraints() -> None
 
 def test_section_json_reads_back_to_the_hand_derived_values() -> None:
     d = derived(TIED)
-    s = N(d)
+    s = N(d, momenta=True)
     data = section(hamiltonian(d), "json").json
 
     def back(text: str) -> sp.Expr:
@@ -568,7 +541,7 @@ def test_section_json_reads_back_to_the_hand_derived_values() -> None:
 
 def test_section_without_a_hamiltonian_gives_the_momenta_and_the_reason() -> None:
     d = derived(FULL_SINGULAR)
-    s = N(d)
+    s = N(d, momenta=True)
     h = hamiltonian(d)
     for fmt, labels in (("text", ["p_x", "p_y"]), ("latex", ["p_{x}", "p_{y}"])):
         out = section(h, fmt)

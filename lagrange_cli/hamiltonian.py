@@ -38,6 +38,8 @@ MAX_DIAGONAL = 40
 INVERSE_BUDGET = 3_000
 #: Hamilton's equations for ṗ are tidied only below this size (cancelling is superlinear).
 TIDY_BUDGET = 6_000
+#: p = ∂L/∂q̇ of a Lagrangian not quadratic in q̇ is handed to ``solve`` only up to this size.
+SOLVE_BUDGET = 200
 
 
 def momentum_symbol(q: sp.Symbol) -> sp.Symbol:
@@ -183,7 +185,7 @@ def _solve_velocities(
 ) -> list[sp.Expr] | None:
     """Solve p = ∂L/∂q̇ for q̇ when that is small and has exactly one solution."""
     s = d.state
-    if s.n > 2 or sum(ops(e) for e in p_of_v) > 200:
+    if s.n > 2 or sum(ops(e) for e in p_of_v) > SOLVE_BUDGET:
         return None
     equations = [p - e for p, e in zip(momenta, p_of_v, strict=True)]
     try:

@@ -343,7 +343,19 @@ def test_a_momentum_past_the_size_budget_is_not_solved() -> None:
     h = hamiltonian(derived(BIG_MOMENTUM))
     assert h.hamiltonian is None and h.velocities is None
     assert "not quadratic" in h.note
-    assert ops(h.momentum_expressions[0]) > 200
+    assert ops(h.momentum_expressions[0]) > hmod.SOLVE_BUDGET
+
+
+def test_the_solve_budget_is_inclusive(monkeypatch: pytest.MonkeyPatch) -> None:
+    # p = m exp(x'), solved for x' = log(p/m) when its size is exactly the budget, not above.
+    d = derived(EXP_DAMPED)
+    size = sum(ops(e) for e in hamiltonian(d).momentum_expressions)
+    assert size > 0
+    monkeypatch.setattr(hmod, "SOLVE_BUDGET", size)
+    assert hamiltonian(d).velocities is not None
+    monkeypatch.setattr(hmod, "SOLVE_BUDGET", size - 1)
+    h = hamiltonian(d)
+    assert h.hamiltonian is None and h.velocities is None and "not quadratic" in h.note
 
 
 # -- size limits --------------------------------------------------------------------------------
@@ -372,8 +384,11 @@ def test_a_diagonal_mass_matrix_is_inverted_beyond_four_coordinates() -> None:
 
 
 def test_the_mass_matrix_budget_is_inclusive(monkeypatch: pytest.MonkeyPatch) -> None:
-    d = derived(UNIT_DETERMINANT)
+    # M = diag(m, m r²) has 4 nodes (m; m·r² is Mul(m, Pow(r, 2))): a constant M would have 0,
+    # and a budget of −1 could not tell the count from no count.
+    d = derived(POLAR)
     size = sum(ops(e) for e in d.mass_matrix)
+    assert size > 0
     monkeypatch.setattr(hmod, "INVERSE_BUDGET", size)
     assert hamiltonian(d).hamiltonian is not None
     monkeypatch.setattr(hmod, "INVERSE_BUDGET", size - 1)
@@ -387,7 +402,8 @@ def test_a_system_too_large_to_analyse_still_has_its_momenta(
     # Past the analysis budget only p = ∂L/∂q̇ is given: p_r = m r', p_φ = m r² φ'.
     d = derived(POLAR)
     s = N(d, momenta=True)
-    monkeypatch.setattr(limits, "MAX_ANALYSED", 0)
+    # One node below the size of this derivation (an empty derivation counts 1, the constant 0).
+    monkeypatch.setattr(limits, "MAX_ANALYSED", limits.derivation_size(d) - 1)
     h = hamiltonian(d)
     assert h.hamiltonian is None and h.velocities is None and h.momentum_rates is None
     assert h.derivation is d and h.momenta == (s.p_r, s.p_phi)

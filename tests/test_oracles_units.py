@@ -254,6 +254,10 @@ def test_units_nest_ten_parentheses_deep() -> None:
     assert unit_error("(" * 11 + "m" + ")" * 11) == (10, "unit is nested deeper than 10")
     # groups side by side do not add up: eleven of them are one level deep
     assert parse_unit("*".join(["(m)"] * 11)).dimension == Dimension.of(length=11)
+    # a closed group gives its level back, exactly: after "(m)*" ten levels are still free
+    # and the eleventh is refused (at its '(', offset 4 + 10)
+    assert parse_unit("(m)*" + "(" * 10 + "m" + ")" * 10).dimension == Dimension.of(length=2)
+    assert unit_error("(m)*" + "(" * 11 + "m" + ")" * 11) == (14, "unit is nested deeper than 10")
 
 
 @pytest.mark.parametrize(

@@ -803,6 +803,19 @@ def test_text_knows_the_coordinates_and_the_time() -> None:
     assert "  Q_x = F₀·cos(W·τ)" in lines
 
 
+def test_a_coordinate_stands_after_the_parameters_of_its_product() -> None:
+    # U = m w² u²/2: ∂L/∂u = −m w² u. Known as the coordinate, u goes last; taken for a
+    # parameter it would sort by name, before w.
+    d = derive(
+        parse_system(
+            "coordinates: [u]\nparameters: [m, w]\nparticles:\n  p: {mass: m, position: [u]}\n"
+            "potential: m*w**2*u**2/2\n"
+        )
+    )
+    assert "  ∂L/∂u = −m·w²·u" in render_steps(d, "text").splitlines()
+    assert "- m w^{2} u" in render_steps(d, "latex")
+
+
 def test_text_prints_the_own_acceleration_first() -> None:
     # the coupled masses, the equation for y: m (ẍ + 2ÿ) + k y, read with ÿ first
     text = render_steps(derivation("coupled", "never"), "text").splitlines()

@@ -496,6 +496,28 @@ def test_c_compiles_without_warnings_and_runs_like_lambdify(tmp_path: Path) -> N
     np.testing.assert_allclose([float(v) for v in values[1::2]], expected, rtol=1e-10)
 
 
+def test_a_js_function_of_the_state_names_its_common_subexpressions() -> None:
+    # sin²x appears in both entries: one temporary, read by both. The coordinate y is
+    # renamed y_ (y is the state array), and every parameter is read from params.
+    rod = derivation(ROD)
+    s = rod.system.state
+    x, x_dot = s.q[0], s.qd[0]
+    square = sp.sin(x) ** 2
+    assert emit_js_function(rod.system, "f", [square + x_dot, square * x_dot]) == (
+        "function f(t, y, params) {\n"
+        "  const x = y[0];\n"
+        "  const y_ = y[1];\n"
+        "  const x_dot = y[2];\n"
+        "  const y_dot = y[3];\n"
+        '  const m = params["m"];\n'
+        '  const l = params["l"];\n'
+        '  const g = params["g"];\n'
+        "  const cse0 = Math.pow(Math.sin(x), 2);\n"
+        "  return [cse0 + x_dot, cse0*x_dot];\n"
+        "}\n"
+    )
+
+
 def test_js_runs_under_node_like_lambdify(tmp_path: Path) -> None:
     node = shutil.which("node")
     if node is None:

@@ -266,6 +266,9 @@ class _Builder:
             if expr is not None and self._linear_in_velocities(expr, c):
                 velocity_constraints.append(expr)
                 velocity_locations.append(self.loc(c))
+                self.locations.setdefault(
+                    f"velocity constraint {len(velocity_constraints)}", self.loc(c)
+                )
         if not (particles or bodies) and kinetic == 0 and not self.errors.diagnostics:
             self.errors.error(
                 self.source.location(spec.root),

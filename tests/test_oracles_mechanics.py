@@ -17,6 +17,7 @@ import dataclasses
 
 import pytest
 import sympy as sp
+from oracles import N
 
 from lagrange_cli import limits
 from lagrange_cli.errors import InputError, Location
@@ -200,6 +201,13 @@ PARTICLE = "particles: {p: {mass: m, position: [x, y]}}\n"
         (HEAD + PARTICLE + f"dissipation: k*{BIG}*x_dot**2\n", "dissipation"),
         (HEAD + PARTICLE + f"forces: {{y: 'k*{BIG}'}}\n", "force on 'y'"),
         (HEAD + PARTICLE + f"definitions: {{b: '{BIG}'}}\npotential: k*b\n", "definition 'b'"),
+        (HEAD + PARTICLE + f"constraints: ['{BIG}', x - y]\n", "constraint 1"),
+        (HEAD + PARTICLE + f"constraints: [x - y, '{BIG}']\n", "constraint 2"),
+        (HEAD + PARTICLE + f"velocity_constraints: ['{BIG}*x_dot']\n", "velocity constraint 1"),
+        (
+            HEAD + PARTICLE + f"velocity_constraints: [x_dot - y_dot, '{BIG}*y_dot']\n",
+            "velocity constraint 2",
+        ),
     ],
 )
 def test_a_too_large_expression_is_reported_where_it_is_written(
@@ -278,3 +286,59 @@ def test_a_null_space_that_cannot_be_sampled_is_not_blamed_on_the_constraints() 
         "constraints: [x - y]\n"
     )
     assert singular_note(d) == SINGULAR_HEAD + CONSTRAINED_CAUSES
+
+
+# -- what a derivation counts: multipliers, the layout budget, the printed size -----------------
+
+SPRING = HEAD.replace("[x, y]", "[x]") + "particles: {p: {mass: m, position: [x]}}\n"
+
+
+def test_each_constraint_of_either_kind_has_its_multiplier() -> None:
+    # f = z − 2x (λ1) and g = ẏ − 3ẋ (λ2), U = m g z: A = [[−2, 0, 1], [−3, 1, 0]],
+    #   m ẍ + 2λ1 + 3λ2 = 0,  m ÿ − λ2 = 0,  m z̈ + m g − λ1 = 0,  z̈ = 2ẍ,  ÿ = 3ẍ
+    # so m ẍ + 2(2m ẍ + m g) + 9m ẍ = 0: ẍ = −g/7, ÿ = −3g/7, z̈ = −2g/7.
+    d = derived(
+        "coordinates: [x, y, z]\nparameters: [m, g]\n"
+        "particles: {p: {mass: m, position: [x, y, z]}}\npotential: m*g*z\n"
+        "constraints: [z - 2*x]\nvelocity_constraints: [y_dot - 3*x_dot]\n"
+    )
+    s = N(d)
+    assert d.multipliers == (s.lambda_1, s.lambda_2)
+    assert d.constraint_jacobian.tolist() == [[-2, 0, 1], [-3, 1, 0]]
+    expected = [
+        s.m * s.x_ddot + 2 * s.lambda_1 + 3 * s.lambda_2,
+        s.m * s.y_ddot - s.lambda_2,
+        s.m * s.z_ddot + s.m * s.g - s.lambda_1,
+    ]
+    assert all(sp.expand(a - b) == 0 for a, b in zip(d.equations, expected, strict=True))
+    assert d.accelerations == {s.x: -s.g / 7, s.y: -3 * s.g / 7, s.z: -2 * s.g / 7}
+
+
+def test_every_expression_past_the_layout_budget_is_counted(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # With a budget of one term, L = m ẋ²/2 − k x²/2 and the equation m ẍ + k x = 0 have two
+    # terms each, and everything else (T, U, M = m, F = −k x) one: two expressions.
+    from lagrange_cli import simplification
+
+    monkeypatch.setattr(simplification, "LAYOUT_BUDGET", 1)
+    d = derived(SPRING + "potential: k*x**2/2\n", solve="never")
+    assert d.notes == (
+        "2 large expression(s) were laid out without comparing candidate forms (more than 1 terms)",
+    )
+
+
+def test_the_printed_size_is_the_tree_nodes_of_everything_printed(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # T = m ẋ²/2 and U = k x²/2 are Mul(1/2, m, Pow(ẋ, 2)): 6 nodes each; L = 13; M = m: 1;
+    # F = −k x: 4; the equation k x + m ẍ: 7. In all 37: a limit of 37 passes, 36 refuses.
+    text = SPRING + "potential: k*x**2/2\n"
+    monkeypatch.setattr(limits, "MAX_SHOWN", 37)
+    d = derived(text, solve="never")
+    printed = [d.kinetic, d.potential, d.lagrangian, *d.mass_matrix, *d.forcing, *d.equations]
+    assert [limits.tree_size(e) for e in printed] == [6, 6, 13, 1, 4, 7]
+    monkeypatch.setattr(limits, "MAX_SHOWN", 36)
+    with pytest.raises(InputError) as caught:
+        derived(text, solve="never")
+    assert "gives equations of more than 36 tree nodes to print" in str(caught.value)

@@ -14,6 +14,7 @@ Checked here, each against a reference worked out by hand in the comment above i
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 import pytest
 import sympy as sp
@@ -185,6 +186,7 @@ def too_large(text: str, monkeypatch: pytest.MonkeyPatch) -> tuple[System, Locat
     with pytest.raises(InputError) as caught:
         derive(s, solve="never")
     (diagnostic,) = caught.value.diagnostics
+    assert limits.failed_phase() == "expanding the Lagrangian"  # what "timed out while" names
     return s, diagnostic.location, diagnostic.message
 
 
@@ -342,3 +344,32 @@ def test_the_printed_size_is_the_tree_nodes_of_everything_printed(
     with pytest.raises(InputError) as caught:
         derived(text, solve="never")
     assert "gives equations of more than 36 tree nodes to print" in str(caught.value)
+    assert limits.failed_phase() == "forming the Euler–Lagrange equations"  # its last 7 nodes
+
+
+def test_each_phase_of_a_derivation_is_named_where_it_fails(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # M = m (1 node) and F = −k x (4) are laid out first, then T (6): a limit of 5 stops there.
+    text = SPRING + "potential: k*x**2/2\n"
+    monkeypatch.setattr(limits, "MAX_SHOWN", 5)
+    with pytest.raises(InputError):
+        derived(text, solve="never")
+    assert limits.failed_phase() == "laying out the mass matrix and forcing"
+    # Cramer's rule and the quotients run inside their own phases (what a timeout names)
+    from lagrange_cli import mechanics, simplification
+
+    seen: list[str] = []
+
+    def recording(function: Callable[..., object]) -> Callable[..., object]:
+        def run(*args: object, **kwargs: object) -> object:
+            seen.append(limits.current_phase())
+            return function(*args, **kwargs)
+
+        return run
+
+    monkeypatch.setattr(limits, "MAX_SHOWN", 100_000)
+    monkeypatch.setattr(mechanics, "_cramer", recording(mechanics._cramer))
+    monkeypatch.setattr(mechanics, "quotient", recording(simplification.quotient))
+    derived(HEAD + "particles: {p: {mass: m, position: [x + y, y]}}\npotential: k*x*y\n")
+    assert seen == ["solving for the accelerations", *["simplifying the accelerations"] * 2]

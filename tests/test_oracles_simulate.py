@@ -339,6 +339,50 @@ def test_an_initial_constraint_violation_is_reported_and_kept() -> None:
     assert simulate(model, [1e-8, 0.0, 0.0, 0.0], 0.5, 0.25).messages == ()
 
 
+#: A mass on a line that moves at speed v: y − v t = 0 holds at t = 0 for y = 0 only.
+MOVING_LINE = """\
+name: moving_line
+coordinates: [x, y]
+parameters: {m: {value: 1}, v: {value: 2}}
+particles: {p: {mass: m, position: [x, y]}}
+constraints: [y - v*t]
+"""
+
+
+def test_a_moving_constraint_is_checked_at_t_zero() -> None:
+    model = model_of(MOVING_LINE)
+    assert simulate(model, [0.0, 0.0, 0.0, 2.0], 1.0, 0.25).messages == ()
+    assert simulate(model, [0.0, 0.1, 0.0, 2.0], 1.0, 0.25).messages == (
+        "the initial state violates a constraint by 0.1; the motion keeps the violation"
+        " (choose initial values that satisfy every constraint)",
+    )
+
+
+#: ẍ = x³ from x = 1 at rest: ẋ²/2 − x⁴/4 = −1/4, so x reaches infinity at
+#: T = √2 ∫₁^∞ dx/√(x⁴ − 1) = K(1/√2) = 1.854075 (K of modulus k, SciPy's ellipk(k²)).
+BLOW_UP = """\
+name: blow_up
+coordinates: [x]
+kinetic: x_dot**2/2
+potential: -x**4/4
+"""
+
+
+def test_a_motion_that_blows_up_stops_where_it_does_without_a_warning() -> None:
+    # the overflow on the way is the solver's business: no RuntimeWarning reaches the user
+    blow_up = float(ellipk(0.5))
+    assert f"{blow_up:g}" == "1.85407"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(InputError) as caught:
+            simulate(model_of(BLOW_UP), [1.0, 0.0], 5.0, 0.1, method="RK45")
+    assert error_of(caught) == (
+        "blow_up.yaml",
+        "the integration stopped at t = 1.85407: Required step size is less than spacing"
+        " between numbers.",
+    )
+
+
 def test_a_velocity_constraint_holds_along_the_motion() -> None:
     g = 9.81
     result = simulate(model_of(GUIDED), [0.0, 0.0, 1.0, 1.0], 1.0, 0.25)

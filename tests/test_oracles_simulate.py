@@ -499,6 +499,30 @@ def rx(a: float) -> np.ndarray:
     return np.array([[1, 0, 0], [0, math.cos(a), -math.sin(a)], [0, math.sin(a), math.cos(a)]])
 
 
+#: A ball rolling along x while its frame is turned about z at the prescribed rate w:
+#: R = Rz(w t), whatever x does.
+DRIVEN_TURN = """\
+name: driven_turn
+coordinates: [x]
+parameters: {m: {value: 1}, w: {value: 0.7}, I: {value: 0.2}}
+rigid_bodies:
+  ball:
+    mass: m
+    position: [x, 0, 0]
+    orientation: {sequence: ZXZ, angles: [w*t, 0, 0]}
+    inertia: [I, I, I]
+"""
+
+
+def test_body_axes_of_a_rotation_given_in_time_by_hand() -> None:
+    result = simulate(model_of(DRIVEN_TURN), [0.0, 1.0], 2.0, 0.5)  # t = 0, 0.5, …, 2
+    (ball,) = body_axes(result)
+    assert ball.samples.tolist() == [0, 2, 4]
+    for k, index in enumerate(ball.samples):
+        t = result.t[index]
+        np.testing.assert_allclose(ball.rotation[k], rz(0.7 * t), rtol=0, atol=1e-12)
+
+
 def test_body_axes_of_a_turning_arm_by_hand() -> None:
     a, h, alpha = 0.4, 0.6, 0.3
     result = simulate(model_of(ROTOR), [0.0, 1.0], 2 * math.pi, math.pi / 4)  # 9 samples

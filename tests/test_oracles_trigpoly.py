@@ -800,3 +800,12 @@ def test_random_sums_against_sympy(seed: int) -> None:
     assert same_value(r.expr(trigpoly.add(p, trigpoly.scale(q, -2))), expr - 2 * other)
     assert r.poly(expr - expr) == {}
     assert trigpoly.add(p, trigpoly.scale(p, -1)) == {}
+
+
+def test_a_long_coefficient_counts_a_node_per_32_bits() -> None:
+    # the printed-size estimate of a constant: 1 for the sum, 2 for the term, and a node per
+    # 32 bits of the coefficient (a long number prints like a node per ten digits)
+    r = ring()
+    assert r.nodes({(UNIT, ONE): 2**31 - 1}) == 3  # 31 bits
+    assert r.nodes({(UNIT, ONE): 2**31}) == 4  # 32 bits
+    assert r.nodes({(UNIT, ONE): Fraction(2**31, 3)}) == 4  # 32 + 2 bits

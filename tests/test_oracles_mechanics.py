@@ -373,3 +373,99 @@ def test_each_phase_of_a_derivation_is_named_where_it_fails(
     monkeypatch.setattr(mechanics, "quotient", recording(simplification.quotient))
     derived(HEAD + "particles: {p: {mass: m, position: [x + y, y]}}\npotential: k*x*y\n")
     assert seen == ["solving for the accelerations", *["simplifying the accelerations"] * 2]
+
+
+#: Two masses moving together, U = (m1 + m2) g x: M = m1 + m2, F = −(m1 + m2) g, so ẍ = −g once
+#: the common factor m1 + m2 is cancelled, (−g m1 − g m2)/(m1 + m2) as Cramer's rule gives it.
+TOGETHER = (
+    "coordinates: [x]\nparameters: [m1, m2, g]\n"
+    "particles: {a: {mass: m1, position: [x]}, b: {mass: m2, position: [x]}}\n"
+    "potential: (m1 + m2)*g*x\n"
+)
+
+
+def test_accelerations_are_simplified_only_when_asked() -> None:
+    s = N(d := derived(TOGETHER))
+    assert d.accelerations == {s.x: -s.g}
+    raw = derive(system(TOGETHER), simplify=False)
+    assert raw.accelerations == {s.x: (-s.g * s.m1 - s.g * s.m2) / (s.m1 + s.m2)}
+
+
+def test_the_quotients_count_against_the_layout_budget(monkeypatch: pytest.MonkeyPatch) -> None:
+    # with a budget of one term, solving adds one expression past it: the quotient of two
+    # two-term polynomials (−g m1 − g m2)/(m1 + m2)
+    from lagrange_cli import simplification
+
+    monkeypatch.setattr(simplification, "LAYOUT_BUDGET", 1)
+    unsolved, solved = derived(TOGETHER, solve="never"), derived(TOGETHER)
+    note = (
+        "{} large expression(s) were laid out without comparing candidate forms (more than 1 terms)"
+    )
+    assert (unsolved.notes, solved.notes) == ((note.format(6),), (note.format(7),))
+
+
+def test_velocity_constraints_are_kept_as_written_or_laid_out() -> None:
+    # g = (1 + x²)(ẋ − ẏ): laid out as the ring writes it, x²ẋ − x²ẏ + ẋ − ẏ; without
+    # simplification the expression of the file itself
+    text = (
+        HEAD.replace("[m, k]", "[m]")
+        + PARTICLE
+        + "velocity_constraints: ['(1 + x**2)*(x_dot - y_dot)']\n"
+    )
+    d = derived(text)
+    s = N(d)
+    assert d.velocity_constraints == (s.x**2 * s.x_dot - s.x**2 * s.y_dot + s.x_dot - s.y_dot,)
+    raw = derive(d.system, simplify=False)
+    assert raw.velocity_constraints == d.system.velocity_constraints
+    assert raw.velocity_constraints == ((1 + s.x**2) * (s.x_dot - s.y_dot),)
+
+
+def test_accelerations_too_large_to_lay_out_are_not_formed(monkeypatch: pytest.MonkeyPatch) -> None:
+    # The smallest layout budget that derives M q̈ = F leaves no room for the accelerations'
+    # estimated size: they are skipped with a note, and the mass-matrix form stands.
+    def derives(limit: int) -> bool:
+        monkeypatch.setattr(limits, "MAX_LAYOUT", limit)
+        try:
+            derived(TOGETHER, solve="never")
+        except InputError:
+            return False
+        return True
+
+    smallest = next(n for n in range(1, 1000) if derives(n))
+    monkeypatch.setattr(limits, "MAX_LAYOUT", smallest)
+    d = derived(TOGETHER)
+    assert (d.solve_status, d.accelerations) == ("skipped", None)
+    assert d.notes == (
+        "explicit accelerations were not formed: they would print more than"
+        f" {smallest:,} tree nodes; showing the mass-matrix form M q̈ = F",
+    )
+
+
+def test_a_solve_budget_of_nothing_leaves_the_mass_matrix_form(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.setattr(limits, "MAX_SOLVE_WORK", 0)
+    d = derived(HEAD + "particles: {p: {mass: m, position: [x + y, y]}}\npotential: k*x*y\n")
+    assert (d.solve_status, d.accelerations) == ("skipped", None)
+    assert d.notes == (
+        "explicit accelerations were not formed: the expansion needs more than 0 term products"
+        " to expand; showing the mass-matrix form M q̈ = F",
+    )
+
+
+def test_five_coordinates_and_one_velocity_constraint_are_solved_automatically() -> None:
+    # 6 unknowns, one of them a velocity row: 5 counted against the automatic limit of 5.
+    # As with four: a'' = b'' = −k (a + b)/(2m); c, d, e are free oscillators.
+    d = derived(
+        "coordinates: [a, b, c, d, e]\nparameters: [m, k]\n"
+        "particles: {p: {mass: m, position: [a, b]}, q: {mass: m, position: [c, d, e]}}\n"
+        "potential: k*(a**2 + b**2 + c**2 + d**2 + e**2)/2\n"
+        "velocity_constraints: [a_dot - b_dot]\n"
+    )
+    s = N(d)
+    assert d.accelerations is not None, d.notes
+    both = -s.k * (s.a + s.b) / (2 * s.m)
+    expected = {s.a: both, s.b: both, s.c: -s.k * s.c / s.m, s.d: -s.k * s.d / s.m}
+    expected[s.e] = -s.k * s.e / s.m
+    assert set(d.accelerations) == set(expected)
+    assert all(sp.simplify(d.accelerations[q] - v) == 0 for q, v in expected.items())

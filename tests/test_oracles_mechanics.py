@@ -469,3 +469,47 @@ def test_five_coordinates_and_one_velocity_constraint_are_solved_automatically()
     expected[s.e] = -s.k * s.e / s.m
     assert set(d.accelerations) == set(expected)
     assert all(sp.simplify(d.accelerations[q] - v) == 0 for q, v in expected.items())
+
+
+def test_unsimplified_accelerations_are_cramers_quotients_in_flat_form() -> None:
+    # Cart M at x, bob m at (x + l sin θ, −l cos θ): M = [[M + m, m l cos θ], [m l cos θ, m l²]],
+    # F = (m l θ̇² sin θ, −m g l sin θ). det M = M m l² + m² l²/2 − m² l² cos 2θ/2, and by
+    # Cramer's rule, in products of sines and cosines written as sums (sin θ cos θ = sin 2θ/2):
+    #   num ẍ = F_x m l² − m l cos θ F_θ = l³ m² θ̇² sin θ + g l² m² sin 2θ/2
+    #   num θ̈ = (M + m) F_θ − m l cos θ F_x = −M g l m sin θ − g l m² sin θ − l² m² θ̇² sin 2θ/2
+    d = derive(
+        system(
+            "coordinates: [x, theta]\nparameters: [M, m, l, g]\n"
+            "particles: {cart: {mass: M, position: [x, 0]},"
+            " bob: {mass: m, position: ['x + l*sin(theta)', '-l*cos(theta)']}}\n"
+            "potential: -m*g*l*cos(theta)\n"
+        ),
+        simplify=False,
+    )
+    s = N(d)
+    M, m, ell, g, th, th_dot = s.M, s.m, s.l, s.g, s.theta, s.theta_dot
+    det = M * ell**2 * m + ell**2 * m**2 / 2 - ell**2 * m**2 * sp.cos(2 * th) / 2
+    num_x = ell**3 * m**2 * th_dot**2 * sp.sin(th) + g * ell**2 * m**2 * sp.sin(2 * th) / 2
+    num_th = (
+        -M * g * ell * m * sp.sin(th)
+        - g * ell * m**2 * sp.sin(th)
+        - ell**2 * m**2 * th_dot**2 * sp.sin(2 * th) / 2
+    )
+    assert d.accelerations == {s.x: num_x / det, th: num_th / det}
+
+
+def test_accelerations_too_large_to_print_are_not_shown(monkeypatch: pytest.MonkeyPatch) -> None:
+    # ẍ = −g is Mul(−1, g): 3 nodes on top of everything else printed.
+    everything = derived(TOGETHER, solve="never")
+    printed = [everything.kinetic, everything.potential, everything.lagrangian]
+    printed += [*everything.mass_matrix, *everything.forcing, *everything.equations]
+    before = sum(limits.tree_size(e) for e in printed)
+    monkeypatch.setattr(limits, "MAX_SHOWN", before + 3)
+    assert derived(TOGETHER).solve_status == "solved"
+    monkeypatch.setattr(limits, "MAX_SHOWN", before + 2)
+    d = derived(TOGETHER)
+    assert (d.solve_status, d.accelerations) == ("skipped", None)
+    assert d.notes == (
+        f"explicit accelerations are not shown: they would print more than {before + 2:,} tree"
+        " nodes; showing the mass-matrix form M q̈ = F",
+    )

@@ -6,9 +6,13 @@ Checked here, each against a reference worked out by hand in the comment above i
   a coordinate without inertia, two dependent coordinates, and two repeated constraints);
 - whether a velocity constraint a·q̇ + b = 0 is integrable, by Frobenius' ω∧dω = 0 (exact
   differentials are integrable; x dy + dt and the Chaplygin sled's blade are not);
-- ``--solve auto`` counts velocity-constraint rows as sparse (four free coordinates and one
+- ``--solve auto`` counts velocity-constraint rows as sparse (four and five coordinates with one
   velocity constraint are solved, by hand, with Cramer's rule);
-- where a "too large" error points: the file location of the expression being expanded.
+- where a "too large" error points: the file location of the expression being expanded, and the
+  phase a derivation was in;
+- what a derivation counts: its multipliers, the expressions past the layout budget, the printed
+  size against its limits, and the forms with and without simplification (the cart pendulum's
+  accelerations as Cramer's quotients, by hand).
 """
 
 from __future__ import annotations
@@ -152,27 +156,6 @@ def test_a_non_integrable_velocity_constraint_is_not_flagged(
 
 
 # -- solving with velocity constraints under --solve auto -------------------------------------
-
-
-def test_four_coordinates_and_one_velocity_constraint_are_solved_automatically() -> None:
-    # 5 unknowns (4 q̈, 1 λ), one of them a velocity row: within the automatic limit.
-    # m a'' = −k a + λ, m b'' = −k b − λ, a'' = b'' (ȧ = ḃ): 2 m a'' = −k (a + b);
-    # c and d are free oscillators
-    d = derived(
-        "coordinates: [a, b, c, d]\nparameters: [m, k]\n"
-        "particles: {p: {mass: m, position: [a, b]}, q: {mass: m, position: [c, d]}}\n"
-        "potential: k*(a**2 + b**2 + c**2 + d**2)/2\n"
-        "velocity_constraints: [a_dot - b_dot]\n"
-    )
-    assert d.accelerations is not None, d.notes
-    ours = {q.name: e for q, e in d.accelerations.items()}
-    symbol = {x.name: x for e in ours.values() for x in e.free_symbols}
-    m, k, a, b, c, d_ = (symbol[x] for x in ("m", "k", "a", "b", "c", "d"))
-    ref = {"a": -k * (a + b) / (2 * m), "b": -k * (a + b) / (2 * m)}
-    ref |= {"c": -k * c / m, "d": -k * d_ / m}
-    assert set(ours) == set(ref)
-    for name, e in ref.items():
-        assert sp.simplify(ours[name] - e) == 0, (name, ours[name])
 
 
 # -- where a "too large" error points -------------------------------------------------------
@@ -453,20 +436,23 @@ def test_a_solve_budget_of_nothing_leaves_the_mass_matrix_form(
     )
 
 
-def test_five_coordinates_and_one_velocity_constraint_are_solved_automatically() -> None:
-    # 6 unknowns, one of them a velocity row: 5 counted against the automatic limit of 5.
-    # As with four: a'' = b'' = −k (a + b)/(2m); c, d, e are free oscillators.
+@pytest.mark.parametrize("free", [["c", "d"], ["c", "d", "e"]])
+def test_a_velocity_row_is_not_counted_against_the_automatic_limit(free: list[str]) -> None:
+    # 5 or 6 unknowns (q̈ and one λ), one of them a velocity row: within the automatic limit of 5
+    # either way. m a'' = −k a + λ, m b'' = −k b − λ, a'' = b'' (ȧ = ḃ): 2 m a'' = −k (a + b);
+    # the others are free oscillators.
+    names = ["a", "b", *free]
     d = derived(
-        "coordinates: [a, b, c, d, e]\nparameters: [m, k]\n"
-        "particles: {p: {mass: m, position: [a, b]}, q: {mass: m, position: [c, d, e]}}\n"
-        "potential: k*(a**2 + b**2 + c**2 + d**2 + e**2)/2\n"
+        f"coordinates: [{', '.join(names)}]\nparameters: [m, k]\n"
+        "particles: {p: {mass: m, position: [a, b]}, "
+        f"q: {{mass: m, position: [{', '.join(free)}]}}}}\n"
+        f"potential: k*({' + '.join(f'{q}**2' for q in names)})/2\n"
         "velocity_constraints: [a_dot - b_dot]\n"
     )
     s = N(d)
     assert d.accelerations is not None, d.notes
     both = -s.k * (s.a + s.b) / (2 * s.m)
-    expected = {s.a: both, s.b: both, s.c: -s.k * s.c / s.m, s.d: -s.k * s.d / s.m}
-    expected[s.e] = -s.k * s.e / s.m
+    expected = {s.a: both, s.b: both} | {s.table[q]: -s.k * s.table[q] / s.m for q in free}
     assert set(d.accelerations) == set(expected)
     assert all(sp.simplify(d.accelerations[q] - v) == 0 for q, v in expected.items())
 

@@ -422,6 +422,18 @@ def test_accelerations_too_large_to_lay_out_are_not_formed(monkeypatch: pytest.M
         "explicit accelerations were not formed: they would print more than"
         f" {smallest:,} tree nodes; showing the mass-matrix form M q̈ = F",
     )
+    # They are formed once the budget also holds their estimate, that of Cramer's numerator
+    # F = −g m1 − g m2 and denominator M = m1 + m2.
+    from lagrange_cli.mechanics import make_ring
+
+    ring, s = make_ring(d.system), N(d)
+    estimate = ring.nodes(ring.poly(-s.g * (s.m1 + s.m2))) + ring.nodes(ring.poly(s.m1 + s.m2))
+
+    def solves(limit: int) -> bool:
+        monkeypatch.setattr(limits, "MAX_LAYOUT", limit)
+        return derived(TOGETHER).solve_status == "solved"
+
+    assert next(n for n in range(smallest, smallest + 1000) if solves(n)) == smallest + estimate
 
 
 def test_a_solve_budget_of_nothing_leaves_the_mass_matrix_form(

@@ -19,6 +19,7 @@ Values are compared at fixed points, forms by structural equality with hand-writ
 
 from __future__ import annotations
 
+import random
 import re
 
 import pytest
@@ -170,6 +171,14 @@ def test_the_message_names_a_point_where_the_matrix_is_not_orthogonal() -> None:
     assert abs(point["L"] ** 2 - 1) > 1e-3  # three significant digits shown
     # the same matrix gives the same message: the points are drawn reproducibly
     assert rigid3d.rotation_problem(stretched) == message
+    # drawn by random.Random(8): a positive symbol uniformly in [0.5, 2], a real one in [−2, 2],
+    # one draw per symbol in the order of their names
+    rng = random.Random(8)
+    drawn = {"L": rng.uniform(0.5, 2.0), "x": rng.uniform(-2.0, 2.0)}
+    assert message.endswith(
+        f"(RᵀR ≠ 1 at L={drawn['L']:.3g}, x={drawn['x']:.3g}): its columns must be the body axes,"
+        " unit vectors at right angles"
+    )
 
 
 def test_a_reflection_on_either_side_of_zero_is_found() -> None:

@@ -1,4 +1,5 @@
-"""Helpers shared by the oracle tests: a derivation's symbols by name, sample values."""
+"""Helpers shared by the oracle tests: a system they all use, a derivation's symbols by name,
+sample values."""
 
 from __future__ import annotations
 
@@ -8,6 +9,16 @@ import sympy as sp
 
 from lagrange_cli.hamiltonian import momentum_symbol
 from lagrange_cli.mechanics import Derivation
+
+#: A particle in a plane in polar coordinates, on a spring of stiffness k to the origin:
+#: L = m (ṙ² + r² φ̇²)/2 − k r²/2; φ is cyclic (p_φ = m r² φ̇ is conserved).
+POLAR = """
+coordinates: [r, phi]
+parameters: [m, k]
+particles:
+  p: {mass: m, position: ['r*cos(phi)', 'r*sin(phi)']}
+potential: k*r**2/2
+"""
 
 
 class N:

@@ -19,7 +19,7 @@ from fractions import Fraction
 
 import pytest
 import sympy as sp
-from oracles import N, sample
+from oracles import POLAR, N, sample
 
 from lagrange_cli import rigid3d, trigpoly
 from lagrange_cli.conserved import conserved_quantities
@@ -143,15 +143,6 @@ rigid_bodies:
   growing: {mass: 1, position: [0, 0], inertia: I0, angle: theta}
   fixed: {mass: 1, position: [0, 0], inertia: J, angle: theta}
 potential: k*theta**2/2
-"""
-
-#: A free particle in a plane, in polar coordinates (a cyclic angle: p_phi conserved).
-POLAR = """
-coordinates: [r, phi]
-parameters: [m, k]
-particles:
-  p: {mass: m, position: ['r*cos(phi)', 'r*sin(phi)']}
-potential: k*r**2/2
 """
 
 #: A cart with no inertia in one coordinate: the mass matrix is singular.

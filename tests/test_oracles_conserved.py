@@ -23,7 +23,7 @@ from collections.abc import Sequence
 
 import pytest
 import sympy as sp
-from oracles import N
+from oracles import POLAR, N
 
 from lagrange_cli import conserved
 from lagrange_cli.conserved import conserved_quantities, derive_sections, letters, section
@@ -149,15 +149,6 @@ coordinates: [x, y]
 parameters: [m, F, c, k, u, omega, q, B]
 particles:
   p: {mass: m, position: [x, y]}
-"""
-
-#: Polar coordinates with a central spring: L = m (ṙ² + r² φ̇²)/2 − k r²/2.
-POLAR = """
-coordinates: [r, phi]
-parameters: [m, k]
-particles:
-  p: {mass: m, position: ['r*cos(phi)', 'r*sin(phi)']}
-potential: k*r**2/2
 """
 
 #: POLAR with a term the tidying cannot remove: the wrapped angle atan2(sin φ, cos φ) = φ − 2πn

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import pytest
 import sympy as sp
-from oracles import N, sample
+from oracles import POLAR, N, sample
 
 from lagrange_cli import hamiltonian as hmod
 from lagrange_cli import limits
@@ -39,15 +39,6 @@ from lagrange_cli.simplification import ops
 pytestmark = pytest.mark.core
 
 # -- the systems ------------------------------------------------------------------------------
-
-#: A particle in a plane in polar coordinates, on a spring of stiffness k to the origin.
-POLAR = """
-coordinates: [r, phi]
-parameters: [m, k]
-particles:
-  mass: {mass: m, position: ['r*cos(phi)', 'r*sin(phi)']}
-potential: k*r**2/2
-"""
 
 #: An oscillator of unit mass and unit stiffness, pushed by a unit constant force.
 UNIT_OSCILLATOR = """
